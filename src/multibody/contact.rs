@@ -33,6 +33,7 @@
 //! -F dx/du1 = -F n and -F dx/du2 = +F n: the potential's exact gradient
 //! again.
 
+use super::fe_stiffness::StiffnessScale;
 use super::forces::ForceLaw;
 use super::friction::Friction;
 use crate::geom::V3;
@@ -394,6 +395,7 @@ impl Motion {
 }
 
 /// What the contact needs to know of the pair.
+#[derive(Clone, Copy)]
 pub struct Contact<'a> {
     /// The table.
     pub table: &'a ContactTable,
@@ -408,6 +410,9 @@ pub struct Contact<'a> {
     pub pinion_axis_point: V3,
     /// Whether the centres move (compliant bearings).
     pub compliant: bool,
+    /// Factor on every slice's spring against pinion roll (the FE mesh
+    /// stiffness table, `fe_stiffness`); `None`: the laws as they are.
+    pub scale: Option<&'a StiffnessScale>,
 }
 
 impl Contact<'_> {
@@ -432,6 +437,7 @@ impl Contact<'_> {
         let friction = self.friction.active();
         let axis1 = V3::z();
         let axis2 = -self.gear_axis;
+        let stiffen = self.scale.map(|s| s.at(m.th[0]));
         t.each_slot(m.th[0], |k, phi| {
             let mut pair_force = 0.0;
             // Where phi falls between the nodes, for the points and normals
@@ -471,7 +477,10 @@ impl Contact<'_> {
                         continue;
                     }
                     let xdot = dx1 * w1 + dx2 * w2 + xdot_u;
-                    let law = &self.laws[row];
+                    let law = &match stiffen {
+                        Some(s) => self.laws[row].stiffened(s),
+                        None => self.laws[row],
+                    };
                     let f = law.force(x * 1e3, xdot * 1e3);
                     st.max_penetration_um = st.max_penetration_um.max(x * 1e6);
                     if detail {

@@ -121,6 +121,45 @@ impl ForceLaw {
         }
     }
 
+    /// The same law with its spring part scaled by `s` and its damping as
+    /// it is: the spring force at any penetration times `s` (so its tangent
+    /// stiffness too). For the line law that is a face `s` times as long
+    /// with the same compliance per unit length: delta(F) = q_b F/(sL) +
+    /// delta_c(F/(sL)) solves F = s f(x) where delta(f) = x on length L.
+    /// The FE mesh stiffness table sets `s` (`fe_stiffness`).
+    pub fn stiffened(&self, s: f64) -> ForceLaw {
+        match *self {
+            ForceLaw::Impact { k, e, cmax, d } => ForceLaw::Impact {
+                k: k * s,
+                e,
+                cmax,
+                d,
+            },
+            ForceLaw::Recurdyn { k, c, m1, m2, m3 } => ForceLaw::Recurdyn {
+                k: k * s,
+                c,
+                m1,
+                m2,
+                m3,
+            },
+            ForceLaw::Line {
+                length,
+                compliance,
+                e_star,
+                radii,
+                cmax,
+                d,
+            } => ForceLaw::Line {
+                length: length * s,
+                compliance,
+                e_star,
+                radii,
+                cmax,
+                d,
+            },
+        }
+    }
+
     /// The line law for a face of length `length` (mm), ISO single stiffness
     /// `c_prime` (N/(mm um)), contact modulus `e_star` (MPa) and flank radii
     /// `radii` (mm): q_b from 1/c' less the flattening at 100 N/mm.

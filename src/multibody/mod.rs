@@ -13,6 +13,7 @@
 pub mod bearings;
 pub mod bodies;
 pub mod contact;
+pub mod fe_stiffness;
 pub mod forces;
 pub mod friction;
 pub mod plot;

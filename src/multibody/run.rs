@@ -18,6 +18,7 @@
 use super::bearings::{BearingInfo, Bearings, MultibodyState, STATE_LEN, U, V};
 use super::bodies::Bodies;
 use super::contact::{Contact, ContactState, ContactTable, Motion};
+use super::fe_stiffness::{FeStiffnessInfo, StiffnessScale};
 use super::forces::{hertz_stiffness, ForceLaw};
 use super::friction::Friction;
 use crate::design::stated::{design_spec, Trust};
@@ -27,7 +28,9 @@ use crate::kinematics::{Mounting, TcaMesh};
 use crate::model::pair_models;
 use crate::simcore::drives::{max_abs, rate, Drives};
 use crate::simcore::ode::Method;
-use crate::spec::{BearingsKind, ContactLawKind, IntegratorKind, PairSpec, SpecError};
+use crate::spec::{
+    BearingsKind, ContactLawKind, IntegratorKind, MeshStiffness, PairSpec, SpecError,
+};
 use crate::stress::hertz::{contact_modulus, flank_radius};
 use serde::Serialize;
 use std::f64::consts::TAU;
@@ -93,6 +96,10 @@ pub struct ModelInfo {
     /// (the gear's free rotation between drive and coast contact, in the
     /// mounting given, times the mean base-cone radius Rm sin db2).
     pub normal_backlash_um: f64,
+    /// The FE mesh stiffness table's fit (`simulation.mesh_stiffness =
+    /// "fe:PATH"`, `fe_stiffness`); absent without one.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub fe_stiffness: Option<FeStiffnessInfo>,
     /// Linearised contact frequency at the largest mesh load
     /// (`Drives::mesh_gear_torque`; torsional, pinion held, rigid joints), Hz.
     pub contact_frequency_hz: f64,
@@ -108,6 +115,12 @@ pub struct MultibodyModel {
     pub table: ContactTable,
     /// One slice's law per row.
     pub laws: Vec<ForceLaw>,
+    /// Factor on the springs against pinion roll from an FE mesh stiffness
+    /// table (`fe_stiffness`); `None`: the laws as they are.
+    pub stiffness_scale: Option<StiffnessScale>,
+    /// The gear's mean base radius rm2 cos a (the mesh-force arm the FE
+    /// and lumped stiffness refer to), m.
+    pub mesh_arm: f64,
     /// Friction.
     pub friction: Friction,
     /// Gear axis, pair frame.
@@ -284,6 +297,8 @@ pub fn setup_mounted(
         inertia: bodies.inertia_kg_m2,
         mass,
         laws,
+        stiffness_scale: None,
+        mesh_arm: design.gear.mean_pitch_diameter / 2.0 * design.pressure_angle.cos() * 1e-3,
         friction,
         gear_axis: V3::from(bodies.gear_axis),
         pinion_axis_point: V3::from(bodies.pinion_axis_point_mm) * 1e-3,
@@ -303,6 +318,7 @@ pub fn setup_mounted(
             table_nodes: table.nodes,
             window_pitches: super::contact::WINDOW_PITCHES,
             normal_backlash_um: backlash,
+            fe_stiffness: None,
             contact_frequency_hz: 0.0,
         },
         table,
@@ -313,6 +329,7 @@ pub fn setup_mounted(
     let largest = largest(sim.duration, |t| {
         model.drives.mesh_gear_torque(t, ratio, inertia)
     });
+    fe_table(&mut model, sim, largest)?;
     model.info.contact_frequency_hz = model.contact_frequency(largest);
     model.damping_rate = model.contact_damping_rate(largest);
     // A contact so soft that the largest torque presses the teeth deeper
@@ -343,6 +360,44 @@ pub fn setup_mounted(
     Ok(model)
 }
 
+/// With `simulation.mesh_stiffness = "fe:PATH"` (its table read by the job
+/// layer), fits the springs' factor so the contact's linearised mesh
+/// stiffness at the gear torque `largest` (N m) follows the table against
+/// roll (`fe_stiffness`). A number there is the lumped model's pair
+/// stiffness and is not used here (`simulation.contact_stiffness` is this
+/// model's).
+fn fe_table(
+    model: &mut MultibodyModel,
+    sim: &crate::spec::SimulationSpec,
+    largest: f64,
+) -> Result<(), SpecError> {
+    let Some(MeshStiffness::Fe { path, table }) = &sim.mesh_stiffness else {
+        return Ok(());
+    };
+    let shown = format!("\"fe:{path}\"");
+    let Some(table) = table else {
+        return Err(SpecError::Inconsistent {
+            keys: "simulation.mesh_stiffness".into(),
+            message: format!(
+                "{shown}: this command does not read FE stiffness tables; `bevelforge simulate` does"
+            ),
+        });
+    };
+    if largest <= 0.0 {
+        return Err(bad(
+            "simulation.mesh_stiffness",
+            format!("{shown} with no load on the mesh (simulation.load_torque is 0 all through the run)"),
+            "a run with a load: the multibody contact's stiffness depends on the load, and the FE table sets it at the run's largest mesh torque; give simulation.load_torque, or drop mesh_stiffness",
+        ));
+    }
+    let pitch = model.table.pitch;
+    let (scale, info) =
+        super::fe_stiffness::fit(&model.contact(), table, pitch, largest, model.mesh_arm, &shown);
+    model.stiffness_scale = Some(scale);
+    model.info.fe_stiffness = Some(info);
+    Ok(())
+}
+
 /// Largest |f(time)| over 2001 samples of [0, duration].
 fn largest(duration: f64, f: impl Fn(f64) -> f64) -> f64 {
     (0..=2000)
@@ -360,6 +415,7 @@ impl MultibodyModel {
             gear_axis: self.gear_axis,
             pinion_axis_point: self.pinion_axis_point,
             compliant: self.bearings.is_some(),
+            scale: self.stiffness_scale.as_ref(),
         }
     }
 
