@@ -174,6 +174,19 @@ pub fn multibody_outputs(
         model.info.slices,
         model.info.force_law
     );
+    if let Some(fe) = &model.info.fe_stiffness {
+        let _ = writeln!(
+            msg,
+            "mesh stiffness from the FE table {}: mean {:.1} N/um (the contact's own {:.1}) at {:.4} N*m on the gear, spring factor {:.3} to {:.3} over {} rolls",
+            fe.table,
+            fe.table_mean_n_per_um,
+            fe.own_mean_n_per_um,
+            fe.reference_torque_n_m,
+            fe.factor_range[0],
+            fe.factor_range[1],
+            fe.nodes
+        );
+    }
     let active = mounting.active();
     if !active.is_empty() {
         let list: Vec<String> = active.iter().map(|(k, v)| format!("{k} {v}")).collect();

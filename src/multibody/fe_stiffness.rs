@@ -25,10 +25,16 @@
 //!   model's linear spring is at any load. Other loads keep the force
 //!   law's own load dependence (the line law's flattening). A run without
 //!   load is refused: there is no load to linearise at.
-//! - s(th1) at [`SCALE_NODES`] rolls per pinion pitch, linear between them,
-//!   periodic over the pitch (the contact is: tooth k at th1 is tooth 0 at
-//!   th1 + k p1). At a node the fit is exact (to 1e-6); between nodes the
-//!   product s k_mb follows the table as closely as the nodes resolve k_mb.
+//! - s(th1) at fitted rolls, linear between them, periodic over the pitch
+//!   (the contact is: tooth k at th1 is tooth 0 at th1 + k p1): first
+//!   [`SCALE_NODES`] equally spaced, then every interval split whose
+//!   mid-roll factor its ends miss by more than [`REFINE_TOLERANCE`]. The
+//!   contact's own stiffness is nearly constant while the same pairs touch
+//!   and jumps where a pair leaves over the tip edge (seed 001: 284 N/um
+//!   with two pairs, 149 with one); the splits bracket each jump to
+//!   [`NARROWEST`] of a pitch. At a node the fit is exact (to 1e-6), but
+//!   inside such a bracket, where the pair leaves depends on the
+//!   factor itself, it may not be.
 //! - The roll origin is the same nominal pair's in both: the FE rolls the
 //!   pinion from the position where `kinematics` and the contact table put
 //!   roll 0 (`jobs::fe`, `dynamics::setup` reads the same table the same way).
@@ -47,15 +53,29 @@ use crate::spec::FeStiffnessTable;
 use rayon::prelude::*;
 use serde::Serialize;
 
-/// Rolls per pinion pitch at which the factor is fitted.
+/// Rolls per pinion pitch at which the factor is first fitted.
 pub const SCALE_NODES: usize = 48;
+
+/// An interval whose mid-roll factor differs from the linear interpolation
+/// of its ends by more than this (relative) is split.
+pub const REFINE_TOLERANCE: f64 = 2e-3;
+
+/// Narrowest interval split, pinion pitches (a jump in the contact's own
+/// stiffness, where a pair leaves over the tip edge, is bracketed this
+/// closely).
+pub const NARROWEST: f64 = 1e-7;
+
+/// Most fitted rolls per pitch (the refinement stops there).
+pub const MOST_NODES: usize = 4096;
 
 /// The spring factor s(th1) over one pinion pitch.
 #[derive(Debug, Clone, PartialEq)]
 pub struct StiffnessScale {
     /// Period: the pinion pitch, rad.
     pub pitch: f64,
-    /// Factor at node i (roll i pitch / n), unitless; one value: constant.
+    /// Rolls of the nodes, rad, ascending in [0, pitch).
+    pub roll: Vec<f64>,
+    /// Factor at each node, unitless; one node: constant.
     pub factor: Vec<f64>,
 }
 
@@ -64,6 +84,7 @@ impl StiffnessScale {
     pub fn constant(pitch: f64, s: f64) -> StiffnessScale {
         StiffnessScale {
             pitch,
+            roll: vec![0.0],
             factor: vec![s],
         }
     }
@@ -75,10 +96,17 @@ impl StiffnessScale {
         if n == 1 {
             return self.factor[0];
         }
-        let u = th1.rem_euclid(self.pitch) / self.pitch * n as f64;
-        let i = (u.floor() as usize).min(n - 1);
-        let f = u - i as f64;
-        self.factor[i] * (1.0 - f) + self.factor[(i + 1) % n] * f
+        let x = th1.rem_euclid(self.pitch);
+        let after = self.roll.partition_point(|&r| r <= x);
+        let (x0, s0) = match after {
+            0 => (self.roll[n - 1] - self.pitch, self.factor[n - 1]),
+            i => (self.roll[i - 1], self.factor[i - 1]),
+        };
+        let (x1, s1) = match after {
+            i if i == n => (self.roll[0] + self.pitch, self.factor[0]),
+            i => (self.roll[i], self.factor[i]),
+        };
+        s0 + (s1 - s0) * (x - x0) / (x1 - x0)
     }
 }
 
@@ -91,16 +119,20 @@ pub struct FeStiffnessInfo {
     pub rows: usize,
     /// Gear torque the stiffness is linearised at, N m.
     pub reference_torque_n_m: f64,
-    /// The table's mesh stiffness, mean over the fitted rolls, N/um.
+    /// The table's mesh stiffness, mean over the first, equally spaced
+    /// fitted rolls, N/um.
     pub table_mean_n_per_um: f64,
     /// The contact's own linearised mesh stiffness (factor 1), mean over
-    /// the fitted rolls, N/um.
+    /// the same rolls, N/um.
     pub own_mean_n_per_um: f64,
     /// Smallest and largest factor s (unitless).
     pub factor_range: [f64; 2],
-    /// Largest |k_mb / k_fe - 1| at the fitted rolls after the fit (unitless).
+    /// Largest |k_mb / k_fe - 1| at the equally spaced fitted rolls after
+    /// the fit (unitless). Rolls inside a jump's bracket (narrower than
+    /// [`NARROWEST`] of a pitch) may not fit: where the pair leaves depends
+    /// on the factor itself.
     pub fit_error: f64,
-    /// Fitted rolls per pinion pitch.
+    /// Fitted rolls per pinion pitch (after refinement).
     pub nodes: usize,
 }
 
@@ -121,11 +153,68 @@ pub fn linearised_mesh_stiffness(c: &Contact, th1: f64, torque: f64, arm: f64) -
     ((q(lag + h) - q(lag - h)) / (2.0 * h)).abs() / (arm * arm)
 }
 
-/// Fits the factor so that the contact `base` (its own factor ignored) has the mesh stiffness of `table` (N/mm against pinion roll) at
-/// gear torque `torque` (N m, not 0), `arm` the gear's mean base radius
-/// (m), `shown` the table's `fe:PATH`. Per node, a secant iteration on
-/// log k against log s (k_mb grows as a power of s: exactly 1 for a linear
-/// spring, 2/3 for Hertz's x^1.5 at a fixed load).
+/// One fitted roll: the factor, the contact's own stiffness (N/m), the
+/// table's (N/m) and the relative error left.
+#[derive(Debug, Clone, Copy)]
+struct Node {
+    roll: f64,
+    factor: f64,
+    own: f64,
+    target: f64,
+    error: f64,
+}
+
+/// The factor at roll `th1` that gives `base` the table's stiffness: a
+/// secant iteration on log k against log s (k grows as a power of s:
+/// exactly 1 for a linear spring, 2/3 for Hertz's x^1.5 at a fixed load).
+fn fit_node(
+    base: &Contact,
+    table: &FeStiffnessTable,
+    pitch: f64,
+    th1: f64,
+    torque: f64,
+    arm: f64,
+) -> Node {
+    let target = table.at(th1, pitch) * 1e3; // N/mm -> N/m
+    let k_of = |s: f64| {
+        let scale = StiffnessScale::constant(pitch, s);
+        let c = Contact {
+            scale: Some(&scale),
+            ..*base
+        };
+        linearised_mesh_stiffness(&c, th1, torque, arm)
+    };
+    let own = k_of(1.0);
+    let (mut s, mut k) = (1.0, own);
+    let mut power = 1.0;
+    for _ in 0..12 {
+        if (k / target - 1.0).abs() < 1e-6 || k.is_nan() || k <= 0.0 {
+            break;
+        }
+        let next = s * (target / k).powf(1.0 / power);
+        let k_next = k_of(next);
+        let p = (k_next / k).ln() / (next / s).ln();
+        if p.is_finite() && p > 0.1 {
+            power = p;
+        }
+        (s, k) = (next, k_next);
+    }
+    Node {
+        roll: th1,
+        factor: s,
+        own,
+        target,
+        error: (k / target - 1.0).abs(),
+    }
+}
+
+/// Fits the factor so that the contact `base` (its own factor ignored) has
+/// the mesh stiffness of `table` (N/mm against pinion roll) at gear torque
+/// `torque` (N m, not 0), `arm` the gear's mean base radius (m), `shown`
+/// the table's `fe:PATH`: at [`SCALE_NODES`] equally spaced rolls, then
+/// splitting every interval whose mid-roll factor the ends' interpolation
+/// misses by more than [`REFINE_TOLERANCE`] (the contact's own stiffness
+/// jumps where a pair leaves; the split brackets the jump).
 pub fn fit(
     base: &Contact,
     table: &FeStiffnessTable,
@@ -134,52 +223,74 @@ pub fn fit(
     arm: f64,
     shown: &str,
 ) -> (StiffnessScale, FeStiffnessInfo) {
-    let nodes = SCALE_NODES;
-    let per_node: Vec<(f64, f64, f64, f64)> = (0..nodes)
+    let node = |th1: f64| fit_node(base, table, pitch, th1, torque, arm);
+    let first: Vec<Node> = (0..SCALE_NODES)
         .into_par_iter()
-        .map(|i| {
-            let th1 = pitch * i as f64 / nodes as f64;
-            let target = table.at(th1, pitch) * 1e3; // N/mm -> N/m
-            let k_of = |s: f64| {
-                let scale = StiffnessScale::constant(pitch, s);
-                let c = Contact {
-                    scale: Some(&scale),
-                    ..*base
-                };
-                linearised_mesh_stiffness(&c, th1, torque, arm)
-            };
-            let own = k_of(1.0);
-            let (mut s, mut k) = (1.0, own);
-            let mut power = 1.0;
-            for _ in 0..12 {
-                if (k / target - 1.0).abs() < 1e-6 || !(k > 0.0) {
-                    break;
-                }
-                let next = s * (target / k).powf(1.0 / power);
-                let k_next = k_of(next);
-                let p = (k_next / k).ln() / (next / s).ln();
-                if p.is_finite() && p > 0.1 {
-                    power = p;
-                }
-                (s, k) = (next, k_next);
-            }
-            (s, own, target, (k / target - 1.0).abs())
-        })
+        .map(|i| node(pitch * i as f64 / SCALE_NODES as f64))
         .collect();
-    let n = nodes as f64;
-    let factor: Vec<f64> = per_node.iter().map(|r| r.0).collect();
+    let n = SCALE_NODES as f64;
+    let table_mean = first.iter().map(|r| r.target).sum::<f64>() / n;
+    let own_mean = first.iter().map(|r| r.own).sum::<f64>() / n;
+    let fit_error = first.iter().map(|r| r.error).fold(0.0, f64::max);
+    let mut nodes = first;
+    // Intervals to check, by their left node's roll (the last wraps to the first + pitch).
+    let mut check: Vec<f64> = nodes.iter().map(|r| r.roll).collect();
+    while !check.is_empty() && nodes.len() < MOST_NODES {
+        let ends = |left: f64, nodes: &[Node]| {
+            let i = nodes.partition_point(|r| r.roll < left);
+            let a = nodes[i];
+            let b = match nodes.get(i + 1) {
+                Some(b) => *b,
+                None => Node {
+                    roll: nodes[0].roll + pitch,
+                    ..nodes[0]
+                },
+            };
+            (a, b)
+        };
+        let mids: Vec<(f64, Node)> = check
+            .par_iter()
+            .filter_map(|&left| {
+                let (a, b) = ends(left, &nodes);
+                if b.roll - a.roll <= NARROWEST * pitch {
+                    return None;
+                }
+                let mid = node(0.5 * (a.roll + b.roll));
+                let guess = 0.5 * (a.factor + b.factor);
+                ((mid.factor / guess - 1.0).abs() > REFINE_TOLERANCE).then_some((a.roll, mid))
+            })
+            .collect();
+        check.clear();
+        for (left, mid) in mids {
+            check.push(left);
+            check.push(mid.roll);
+            nodes.push(Node {
+                roll: mid.roll.rem_euclid(pitch),
+                ..mid
+            });
+        }
+        nodes.sort_by(|a, b| a.roll.total_cmp(&b.roll));
+        nodes.dedup_by(|a, b| a.roll == b.roll);
+        check = check.iter().map(|r| r.rem_euclid(pitch)).collect();
+    }
+    let factor: Vec<f64> = nodes.iter().map(|r| r.factor).collect();
     let info = FeStiffnessInfo {
         table: shown.to_string(),
         rows: table.roll_rad.len(),
         reference_torque_n_m: torque,
-        table_mean_n_per_um: per_node.iter().map(|r| r.2).sum::<f64>() / n * 1e-6,
-        own_mean_n_per_um: per_node.iter().map(|r| r.1).sum::<f64>() / n * 1e-6,
+        table_mean_n_per_um: table_mean * 1e-6,
+        own_mean_n_per_um: own_mean * 1e-6,
         factor_range: [
             factor.iter().copied().fold(f64::INFINITY, f64::min),
             factor.iter().copied().fold(0.0, f64::max),
         ],
-        fit_error: per_node.iter().map(|r| r.3).fold(0.0, f64::max),
-        nodes,
+        fit_error,
+        nodes: nodes.len(),
     };
-    (StiffnessScale { pitch, factor }, info)
+    let scale = StiffnessScale {
+        pitch,
+        roll: nodes.iter().map(|r| r.roll).collect(),
+        factor,
+    };
+    (scale, info)
 }

@@ -391,8 +391,14 @@ fn fe_table(
         ));
     }
     let pitch = model.table.pitch;
-    let (scale, info) =
-        super::fe_stiffness::fit(&model.contact(), table, pitch, largest, model.mesh_arm, &shown);
+    let (scale, info) = super::fe_stiffness::fit(
+        &model.contact(),
+        table,
+        pitch,
+        largest,
+        model.mesh_arm,
+        &shown,
+    );
     model.stiffness_scale = Some(scale);
     model.info.fe_stiffness = Some(info);
     Ok(())

@@ -178,3 +178,151 @@ fn line_law_matches_iso_and_the_lumped_model() {
     eprintln!("torsional mode: multibody {f_mb:.1} Hz, lumped {f_l:.1} Hz");
     assert!((f_mb - f_l).abs() < 0.05 * f_l, "{f_mb} vs {f_l}");
 }
+
+/// Seed 001's pair (line law) with the pinion held (`input_speed = "0"`,
+/// speed drive), no contact damping and no friction, the gear under 10 N*m
+/// stepped to 11 N*m in 10 us: a free torsional oscillation of the gear on
+/// the mesh about the new static lag. `extra` goes into `[simulation]`.
+fn held_pinion_step(extra: &str) -> crate::spec::PairSpec {
+    let text = include_str!("../../templates/seed001_multibody.toml")
+        .replace("contact_law = \"recurdyn\"", "contact_law = \"line\"")
+        .replace(
+            "contact_stiffness = 10000         # N/mm^m1, the whole tooth pair",
+            extra,
+        )
+        .replace("\"157*STEP(time, 0, 0, 1, 1)\"", "\"0\"")
+        .replace(
+            "\"0.05*STEP(time, 0, 0, 1, 1)\"",
+            "\"10 + STEP(time, 0, 0, 1e-5, 1)\"",
+        )
+        .replace("duration = 5.0", "duration = 0.004\noutput_step = 2e-6")
+        .replace(
+            "contact_damping = 1.0             # c, N*s/mm^3 with m2 = 1, m3 = 2",
+            "contact_damping = 0.0",
+        )
+        .replace("friction_static = 0.1", "friction_static = 0.0")
+        .replace("friction_dynamic = 0.1", "friction_dynamic = 0.0");
+    crate::spec::parse_toml(&text).unwrap()
+}
+
+/// An FE table of `rows` (N/um) at rolls equally spaced over one pinion
+/// pitch of seed 001's 17-tooth pinion from roll 0, read into `spec` as the
+/// job layer does (`jobs::simulate::read_fe_stiffness` reads the file).
+fn with_fe_table(mut spec: crate::spec::PairSpec, rows: &[f64]) -> crate::spec::PairSpec {
+    let pitch_deg = 360.0 / 17.0;
+    let mut csv = String::from("pinion_roll_deg,mesh_stiffness_n_per_um,loaded_te_urad\n");
+    for (i, k) in rows.iter().enumerate() {
+        csv.push_str(&format!(
+            "{},{k},0\n",
+            pitch_deg * i as f64 / rows.len() as f64
+        ));
+    }
+    spec.simulation.mesh_stiffness = Some(crate::spec::MeshStiffness::Fe {
+        path: "fe/mesh_stiffness.csv".into(),
+        table: Some(crate::spec::parse_fe_stiffness("test", &csv).unwrap()),
+    });
+    spec
+}
+
+/// The gear's oscillation frequency in a run of `model`: upward zero
+/// crossings of its speed (linear between samples), Hz.
+fn free_frequency(spec: &crate::spec::PairSpec, model: &super::run::MultibodyModel) -> f64 {
+    let (step, from, m) = super::simulate::run_settings(spec, model).unwrap();
+    let sim = &spec.simulation;
+    let r = super::simulate::simulate(
+        model,
+        m,
+        model.initial_state(),
+        sim.duration,
+        step,
+        from,
+        &|_| {},
+    )
+    .unwrap();
+    let crossings: Vec<f64> = r
+        .samples
+        .windows(2)
+        .filter(|w| w[0].t > 2e-5 && w[0].speed[1] < 0.0 && w[1].speed[1] >= 0.0)
+        .map(|w| {
+            let (a, b) = (w[0].speed[1], w[1].speed[1]);
+            w[0].t + (w[1].t - w[0].t) * (-a) / (b - a)
+        })
+        .collect();
+    assert!(crossings.len() >= 5, "{} crossings", crossings.len());
+    (crossings.len() - 1) as f64 / (crossings[crossings.len() - 1] - crossings[0])
+}
+
+/// Issue 11: with an FE mesh stiffness table the multibody contact's
+/// linearised mesh stiffness (dQ2/dlag / rb2^2 at the run's largest gear
+/// torque, 11 N*m) is the table's at every roll, between the rows' rolls
+/// too, and where the contact's own stiffness jumps (a pair leaving):
+/// within 1 % at 200 rolls over the pitch, 0.01 % at the 48 first fitted ones. The
+/// table's numbers are the outside ones: five rows equally spaced over the
+/// pitch, varying from 150 to 240 N/um (the contact's own is 143 to 294).
+#[test]
+fn an_fe_table_sets_the_linearised_mesh_stiffness_at_each_roll() {
+    let rows = [150.0, 190.0, 240.0, 210.0, 160.0];
+    let spec = with_fe_table(held_pinion_step(""), &rows);
+    let model = super::run::setup(&spec, Trust::Primary).unwrap();
+    let info = model.info.fe_stiffness.as_ref().unwrap();
+    assert!(info.fit_error < 1e-4, "{info:?}");
+    assert_eq!(info.reference_torque_n_m, 11.0);
+    let table = match &spec.simulation.mesh_stiffness {
+        Some(crate::spec::MeshStiffness::Fe { table: Some(t), .. }) => t,
+        other => panic!("{other:?}"),
+    };
+    let pitch = std::f64::consts::TAU / 17.0;
+    let c = model.contact();
+    for i in 0..200 {
+        let th1 = pitch * (i as f64 + 0.37) / 200.0;
+        let k = super::fe_stiffness::linearised_mesh_stiffness(&c, th1, 11.0, model.mesh_arm);
+        let want = table.at(th1, pitch) * 1e3;
+        assert!(
+            (k / want - 1.0).abs() < 0.01,
+            "roll {:.3} deg: {:.2} vs table {:.2} N/um",
+            th1.to_degrees(),
+            k * 1e-6,
+            want * 1e-6
+        );
+    }
+    eprintln!("{info:?}");
+}
+
+/// Issue 11: the FE table changes the multibody model's free torsional
+/// oscillation as sqrt(k_fe / k_own) predicts. The pinion is held at roll
+/// 0, so the gear is a one-degree-of-freedom oscillator on the mesh,
+/// f = sqrt(k rb2^2 / J2) / 2 pi: with the table k is its row at roll 0,
+/// 150 N/um; without it the contact's own linearised stiffness there.
+/// Measured from the zero crossings of the gear's speed after a 10 -> 11
+/// N*m step, both within 2 % of the prediction, and their ratio within 2
+/// % of sqrt(k_fe / k_own).
+#[test]
+fn an_fe_table_sets_the_free_oscillation_frequency() {
+    let own_spec = held_pinion_step("");
+    let own = super::run::setup(&own_spec, Trust::Primary).unwrap();
+    let fe_spec = with_fe_table(held_pinion_step(""), &[150.0, 170.0, 200.0, 180.0, 160.0]);
+    let fe = super::run::setup(&fe_spec, Trust::Primary).unwrap();
+    let j2 = own.inertia[1];
+    let rb2 = own.mesh_arm;
+    let predict = |k: f64| (k * rb2 * rb2 / j2).sqrt() / std::f64::consts::TAU;
+    let k_own = super::fe_stiffness::linearised_mesh_stiffness(&own.contact(), 0.0, 10.5, rb2);
+    let k_fe = 150.0e6;
+    let (f_own, f_fe) = (
+        free_frequency(&own_spec, &own),
+        free_frequency(&fe_spec, &fe),
+    );
+    eprintln!(
+        "own: k {:.1} N/um, {f_own:.1} Hz (predicted {:.1}); FE table: {f_fe:.1} Hz (predicted {:.1})",
+        k_own * 1e-6,
+        predict(k_own),
+        predict(k_fe)
+    );
+    assert!((f_own / predict(k_own) - 1.0).abs() < 0.02);
+    assert!((f_fe / predict(k_fe) - 1.0).abs() < 0.02);
+    let ratio = (k_fe / k_own).sqrt();
+    assert!(
+        (f_fe / f_own / ratio - 1.0).abs() < 0.02,
+        "{} vs {ratio}",
+        f_fe / f_own
+    );
+}
