@@ -154,6 +154,9 @@ fn run_row(row: &TableRow, options: &BatchOptions) -> SummaryLine {
         Ok(spec) => spec,
         Err(message) => return failed(row, &dir, message.clone()),
     };
+    if let Err(e) = fe_table_resolves(spec, &options.table) {
+        return failed(row, &dir, e.to_string());
+    }
     let hash = stamp::input_hash(spec, &options.outputs, options.trust);
     if options.resume {
         if let Some(mut line) = stamp::up_to_date(&dir, &hash, &options.outputs) {
@@ -178,6 +181,22 @@ fn run_row(row: &TableRow, options: &BatchOptions) -> SummaryLine {
         Ok(_) => line,
         Err(e) => failed(row, &dir, e.to_string()),
     }
+}
+
+/// A row's `simulation.mesh_stiffness = "fe:PATH"` names an FE stiffness
+/// table relative to the batch table `table` (the row's parameter file):
+/// read and checked as `bevelforge simulate` reads it
+/// (`jobs::simulate::read_fe_stiffness`), so a missing or bad one fails
+/// that row (key, value, path) and every other row is still written. The
+/// batch builds the solids only, which the table does not change; the
+/// row's `report.json` echoes the value as written (relative to the table).
+fn fe_table_resolves(spec: &crate::spec::PairSpec, table: &Path) -> Result<(), Error> {
+    if let Some(crate::spec::MeshStiffness::Fe { table: None, .. }) =
+        &spec.simulation.mesh_stiffness
+    {
+        crate::jobs::simulate::read_fe_stiffness(spec.clone(), table)?;
+    }
+    Ok(())
 }
 
 /// The files a row's folder `NAME/` holds from `generate` or `batch`

@@ -142,7 +142,7 @@ pub fn setup(spec: &PairSpec, trust: Trust) -> Result<LumpedSetup, Error> {
             return Err(SpecError::Inconsistent {
                 keys: "simulation.mesh_stiffness".into(),
                 message: format!(
-                    "\"fe:{path}\": this command does not read FE stiffness tables; `bevelforge simulate --model lumped` does"
+                    "\"fe:{path}\": this command does not read FE stiffness tables; `bevelforge simulate` and `sweep` do"
                 ),
             }
             .into())

@@ -379,7 +379,7 @@ fn fe_table(
         return Err(SpecError::Inconsistent {
             keys: "simulation.mesh_stiffness".into(),
             message: format!(
-                "{shown}: this command does not read FE stiffness tables; `bevelforge simulate` does"
+                "{shown}: this command does not read FE stiffness tables; `bevelforge simulate` and `sweep` do"
             ),
         });
     };

@@ -615,6 +615,23 @@ fn grid(name: &str, from: f64, to: f64, step: f64) -> Result<Vec<f64>, SpecError
         .collect())
 }
 
+/// Whether sweeping `key` leaves the solids and their materials as the
+/// base file has them, so that an FE mesh stiffness table of the base
+/// design (`simulation.mesh_stiffness = "fe:PATH"`) still holds at every
+/// point: the drives and the integrator (`simulation.*`), the rating's
+/// load and factors (`load.*`, the derived `load_torque`; the table is
+/// taken as load-independent, as the lumped model takes it) and the output
+/// settings (`output.*`). Every other key (`pair.*`, `pinion.*`, `gear.*`,
+/// `stated.*`, the derived `pitch_diameter_pinion`, `face_width_fraction`,
+/// `shaft_angle_supplement`) changes the teeth, their blanks or their
+/// material, and with them the stiffness the FE solved for.
+pub fn keeps_geometry(key: &str) -> bool {
+    key == LOAD_TORQUE
+        || ["simulation.", "load.", "output."]
+            .iter()
+            .any(|p| key.starts_with(p))
+}
+
 fn check_parameter_key(name: &str) -> Result<(), SpecError> {
     if [
         PITCH_DIAMETER_PINION,

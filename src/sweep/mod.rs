@@ -76,6 +76,7 @@ pub fn run_sweep(o: &SweepOptions) -> Result<String, Error> {
         }
         .into());
     }
+    let fe = fe_table(&base_spec, &config, &o.file)?;
     let total = config.point_count();
     let chosen: Vec<usize> = (0..total)
         .filter(|p| o.shard.is_none_or(|s| s.holds(*p)))
@@ -96,7 +97,7 @@ pub fn run_sweep(o: &SweepOptions) -> Result<String, Error> {
         chosen
             .par_iter()
             .map(|&p| {
-                let r = run_point(&document, &config, p);
+                let r = run_point(&document, &config, p, fe.as_ref());
                 let outcome =
                     r.0.error
                         .as_deref()
@@ -201,16 +202,67 @@ fn check_budget(
     Ok(())
 }
 
-/// One point, a panic (a bug) recorded as its failure.
+/// The FE mesh stiffness table the points' simulations use: with
+/// `simulation.mesh_stiffness = "fe:PATH"` in the base file and a
+/// simulation among the analyses (`simulate`, `multibody`), the table read
+/// once, PATH relative to the parameter file `file`, as `bevelforge
+/// simulate` reads it (`jobs::simulate::read_fe_stiffness`: a missing or
+/// bad table is exit 2 naming key, value and path). Refused before any
+/// point runs when a swept parameter changes the geometry
+/// ([`config::keeps_geometry`]): the table is the base design's FE
+/// solution and does not hold for another design. A sweep of
+/// `simulation.mesh_stiffness` itself replaces the table at every point.
+fn fe_table(
+    base: &crate::spec::PairSpec,
+    config: &config::SweepConfig,
+    file: &Path,
+) -> Result<Option<crate::spec::FeStiffnessTable>, Error> {
+    let Some(crate::spec::MeshStiffness::Fe { path, .. }) = &base.simulation.mesh_stiffness else {
+        return Ok(None);
+    };
+    let simulated = config.analyses.simulate || config.analyses.multibody;
+    let swept = |key: &str| config.parameters.iter().any(|p| p.key == key);
+    if !simulated || swept("simulation.mesh_stiffness") {
+        return Ok(None);
+    }
+    if let Some(p) = config
+        .parameters
+        .iter()
+        .find(|p| !config::keeps_geometry(&p.key))
+    {
+        return Err(SpecError::Inconsistent {
+            keys: format!("simulation.mesh_stiffness, sweep.parameter.key = \"{}\"", p.key),
+            message: format!(
+                "\"fe:{path}\" is the FE mesh stiffness of the base design, and sweeping {} changes the teeth (or their blanks or material), so the table does not hold at the other points; sweep only simulation.*, load.*, output.* keys or load_torque with an FE table, or drop simulation.mesh_stiffness (ISO 6336-1 at every point), or run `bevelforge fe` and `simulate` per design",
+                p.key
+            ),
+        }
+        .into());
+    }
+    let spec = crate::jobs::simulate::read_fe_stiffness(base.clone(), file)?;
+    Ok(match spec.simulation.mesh_stiffness {
+        Some(crate::spec::MeshStiffness::Fe { table, .. }) => table,
+        _ => None,
+    })
+}
+
+/// One point, a panic (a bug) recorded as its failure; `fe` the FE
+/// stiffness table its simulations read ([`fe_table`]).
 fn run_point(
     document: &toml::Table,
     config: &config::SweepConfig,
     position: usize,
+    fe: Option<&crate::spec::FeStiffnessTable>,
 ) -> (PointLine, Vec<u8>) {
     let values = config.point_values(position);
     let point = position + 1;
     let outcome = catch_unwind(AssertUnwindSafe(|| {
-        let spec = points::point_spec(document, config, &values).map_err(Error::from)?;
+        let mut spec = points::point_spec(document, config, &values).map_err(Error::from)?;
+        if let (Some(crate::spec::MeshStiffness::Fe { table, .. }), Some(fe)) =
+            (&mut spec.simulation.mesh_stiffness, fe)
+        {
+            *table = Some(fe.clone());
+        }
         points::evaluate(&spec, config)
     }))
     .unwrap_or_else(|panic| {

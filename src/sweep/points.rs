@@ -201,17 +201,28 @@ pub fn evaluate(spec: &PairSpec, config: &SweepConfig) -> Result<Evaluated, Erro
         full["stress"] = serde_json::to_value(&r).expect("reports serialise");
     }
     if a.simulate {
-        let peaks = simulate(spec)?;
+        let (peaks, info) = simulate(spec)?;
         force = Some(peaks.max_force_n);
         full["simulate"] = json!({ "peaks": peaks });
+        // With an FE table, which stiffness the point ran on (absent
+        // otherwise, so sweeps without one write what they always wrote).
+        if info.stiffness_source == "fe-table" {
+            full["simulate"]["mesh_stiffness"] = json!({
+                "source": info.stiffness_source,
+                "mean_mesh_stiffness_n_per_um": info.mean_mesh_stiffness_n_per_um,
+            });
+        }
     }
     let mut multibody_stats = None;
     if a.multibody {
-        let stats = multibody(spec)?;
+        let (stats, fe) = multibody(spec)?;
         if !a.simulate {
             force = Some(stats.peak_normal_force_in_window_n);
         }
         full["multibody"] = serde_json::to_value(&stats).expect("stats serialise");
+        if let Some(fe) = fe {
+            full["multibody"]["fe_stiffness"] = serde_json::to_value(&fe).expect("serialises");
+        }
         multibody_stats = Some(stats);
     }
     let mb = |f: fn(&crate::multibody::simulate::Stats) -> f64| multibody_stats.as_ref().map(f);
@@ -268,9 +279,17 @@ pub fn unit_suffix(m: Metric) -> &'static str {
 }
 
 /// The multibody simulation of `[simulation]` at nominal mounting, its
-/// summary only (no time history); a run that stops early is this point's
-/// error.
-fn multibody(spec: &PairSpec) -> Result<crate::multibody::simulate::Stats, Error> {
+/// summary only (no time history), and the FE table's fit when it has one;
+/// a run that stops early is this point's error.
+fn multibody(
+    spec: &PairSpec,
+) -> Result<
+    (
+        crate::multibody::simulate::Stats,
+        Option<crate::multibody::fe_stiffness::FeStiffnessInfo>,
+    ),
+    Error,
+> {
     use crate::multibody::simulate::{run_settings, simulate};
     let sim = &spec.simulation;
     let model = crate::multibody::run::setup(spec, Trust::Primary)?;
@@ -285,14 +304,23 @@ fn multibody(spec: &PairSpec) -> Result<crate::multibody::simulate::Stats, Error
         &|_| {},
     )
     .map_err(|e| crate::simcore::partial::integration_error(e, sim))?;
-    Ok(r.stats)
+    Ok((r.stats, model.info.fe_stiffness.clone()))
 }
 
 /// Lengthwise rows the sweep's check samples per flank.
 pub const CHECK_ROWS: usize = 5;
 
-/// The lumped simulation of `[simulation]`, peaks only (no time history).
-fn simulate(spec: &PairSpec) -> Result<crate::dynamics::run::Peaks, Error> {
+/// The lumped simulation of `[simulation]`, peaks only (no time history),
+/// and where the model's numbers came from.
+fn simulate(
+    spec: &PairSpec,
+) -> Result<
+    (
+        crate::dynamics::run::Peaks,
+        crate::dynamics::setup::SetupInfo,
+    ),
+    Error,
+> {
     use crate::dynamics::lumped::LumpedModel;
     use crate::dynamics::run::{max_speed, method};
     use crate::simcore::partial::integration_error;
@@ -329,5 +357,5 @@ fn simulate(spec: &PairSpec) -> Result<crate::dynamics::run::Peaks, Error> {
     };
     let r = crate::dynamics::run::simulate(&s.pair, &s.drives, y0, &plan, 0.0, &|_| {})
         .map_err(|e| Error::Spec(integration_error(e, sim)))?;
-    Ok(r.peaks)
+    Ok((r.peaks, s.info))
 }
