@@ -611,7 +611,7 @@ pub(crate) static KEYS: &[Key] = &[
         Real { unit: Unit::NsPerMm, range: Range::AtLeast(0.0), default: Some(0.5), slot: |d| &mut d.spec.simulation.bearing_damping[2] }),
     key("simulation.mesh_damping_ratio", "mesh damping ratio zeta: c = 2 zeta sqrt(k_mean m_e)",
         Real { unit: Unit::Factor, range: Range::Between(0.0, 1.0), default: Some(0.05), slot: |d| &mut d.spec.simulation.mesh_damping_ratio }),
-    key("simulation.mesh_stiffness", "single tooth-pair stiffness, or \"fe:PATH\": the mesh stiffness against roll from an FE mesh_stiffness.csv (path relative to this file; the lumped model interpolates it periodically over the mesh cycle); none: ISO 6336-1 method B on the virtual cylindrical gears",
+    key("simulation.mesh_stiffness", "single tooth-pair stiffness, or \"fe:PATH\": the mesh stiffness against roll from an FE mesh_stiffness.csv (path relative to this file; the lumped model interpolates it periodically over the mesh cycle, the multibody model fits its contact springs to it, sweep reads it for every point); none: ISO 6336-1 method B on the virtual cylindrical gears",
         Kind::MaybeStiffness { unit: Unit::NPerMm, range: Range::Above(0.0), slot: |d| &mut d.spec.simulation.mesh_stiffness }),
     key("simulation.integrator", "dopri5: Dormand-Prince 5(4) with error control; rk4: classical Runge-Kutta, fixed step",
         Choice { names: super::simulation::IntegratorKind::NAMES, default: "dopri5", set: |d, v| set_choice(&mut d.spec.simulation.integrator, v) }),
