@@ -3,8 +3,9 @@
 //! command that can carry it, PATH relative to the file that names it: the
 //! multibody model, `sweep` (refused where a swept key changes the
 //! geometry) and `batch` (a bad row fails alone). Small tables written
-//! here, no ccx solve. Cost: about 5 s in all (the multibody runs are 4 ms
-//! of simulated time; the lumped sweep two 5 ms runs).
+//! here, no ccx solve. Cost: about 3 s in all on the 2-core machine (the
+//! multibody runs are 4 ms of simulated time, the lumped sweep two 5 ms
+//! runs, the batch three report-only rows).
 
 mod common;
 
@@ -217,6 +218,37 @@ fn sweep_reads_the_table_or_refuses_a_geometry_sweep() {
         "{err}"
     );
     assert!(files_under(&dir.join("out-missing")).is_empty());
+}
+
+/// A multibody sweep over the load (`load_torque`, which keeps the teeth)
+/// reads the table relative to the sweep file and fits the springs at each
+/// point's own load: the reference torque is the swept value (the base
+/// load's shape scaled to end there), the table's mean the rows' mean.
+#[test]
+fn a_multibody_sweep_over_the_load_fits_each_point() {
+    let dir = scratch("fe-tables", "multibody-sweep");
+    let rows = [150.0, 190.0, 240.0, 210.0, 160.0, 170.0];
+    write_table(&dir.join("fe/k.csv"), 17, &rows);
+    std::fs::create_dir_all(dir.join("s")).unwrap();
+    std::fs::write(
+        dir.join("s/load.toml"),
+        format!(
+            "{}\n[sweep]\nanalyses = [\"multibody\"]\nmetrics = [\"mean_contact_force\"]\ndegree = 1\n[[sweep.parameter]]\nkey = \"load_torque\"\nvalues = [11, 22]\n",
+            held_pinion("mesh_stiffness = \"fe:../fe/k.csv\"")
+        ),
+    )
+    .unwrap();
+    let out = bevelforge(&["sweep", "s/load.toml", "--out", "out"], &dir);
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(0), "{err}");
+    for (p, torque) in [("0001", 11.0), ("0002", 22.0)] {
+        let j = json(&dir.join(format!("out/seed001_multibody/sweep/points/{p}.json")));
+        let fe = &j["multibody"]["fe_stiffness"];
+        let t = fe["reference_torque_n_m"].as_f64().unwrap();
+        assert!((t / torque - 1.0).abs() < 1e-9, "{p}: {t}");
+        let k = fe["table_mean_n_per_um"].as_f64().unwrap();
+        assert!((k / mean(&rows) - 1.0).abs() < 1e-9, "{p}: {k}");
+    }
 }
 
 /// A batch row naming an FE table resolves it relative to the table file
