@@ -456,4 +456,40 @@ mod tests {
         let half = law.scaled(0.5);
         assert!((half.force(x * 1.0, 0.0) - 500.0).abs() < 1e-6);
     }
+
+    /// `stiffened(s)` is F = s f(x) for the spring and leaves the damping:
+    /// for each law, at a penetration in the damped range, the force at
+    /// x' = 0 is s times the law's, and the damped part F(x, x') - F(x, 0)
+    /// is the law's own.
+    #[test]
+    fn stiffened_scales_the_spring_only() {
+        let laws = [
+            ForceLaw::Impact {
+                k: 1e5,
+                e: 1.5,
+                cmax: 2.0,
+                d: 0.01,
+            },
+            ForceLaw::Recurdyn {
+                k: 1e4,
+                c: 1.0,
+                m1: 1.6,
+                m2: 1.0,
+                m3: 2.0,
+            },
+            ForceLaw::line(12.0, 12.0, 113_186.813, [10.0, 45.0], 1.0, 0.01),
+        ];
+        let (x, v, s) = (0.004, 30.0, 1.7);
+        for law in laws {
+            let st = law.stiffened(s);
+            let f = law.force(x, 0.0);
+            assert!((st.force(x, 0.0) - s * f).abs() < 1e-9 * s * f, "{law:?}");
+            let damp = law.force(x, v) - f;
+            let damp_st = st.force(x, v) - st.force(x, 0.0);
+            assert!(
+                (damp_st - damp).abs() < 1e-9 * damp.abs().max(1.0),
+                "{law:?}"
+            );
+        }
+    }
 }

@@ -338,9 +338,11 @@ pub fn setup_mounted(
     let depth_mm = model.static_penetration_m(largest) * 1e3;
     let most_mm = 0.1 * spec.pair.module;
     if depth_mm.is_nan() || depth_mm > most_mm {
-        let (key, value) = match sim.contact_stiffness {
-            Some(k) => ("simulation.contact_stiffness", format!("{k:e}")),
-            None => (
+        let (key, value) = match (&model.info.fe_stiffness, sim.contact_stiffness) {
+            // The table set the springs: it is what is too soft.
+            (Some(fe), _) => ("simulation.mesh_stiffness", fe.table.clone()),
+            (None, Some(k)) => ("simulation.contact_stiffness", format!("{k:e}")),
+            (None, None) => (
                 "simulation.contact_stiffness",
                 "the Hertz value".to_string(),
             ),

@@ -326,3 +326,43 @@ fn an_fe_table_sets_the_free_oscillation_frequency() {
         f_fe / f_own
     );
 }
+
+/// Issue 11: the FE table is refused, naming the key and the value, when
+/// the run has no load to linearise the contact at, when the job layer did
+/// not read it, and when it is so soft that the largest torque (11 N*m)
+/// presses the teeth more than 0.1 m into each other (0.01 N/um).
+#[test]
+fn an_fe_table_is_refused_without_load_unread_or_too_soft() {
+    let mut no_load = with_fe_table(held_pinion_step(""), &[150.0]);
+    no_load.simulation.load_torque = "0".into();
+    let e = super::run::setup(&no_load, Trust::Primary)
+        .err()
+        .unwrap()
+        .to_string();
+    assert!(
+        e.contains("simulation.mesh_stiffness") && e.contains("fe:") && e.contains("no load"),
+        "{e}"
+    );
+    let mut unread = held_pinion_step("");
+    unread.simulation.mesh_stiffness = Some(crate::spec::MeshStiffness::Fe {
+        path: "k.csv".into(),
+        table: None,
+    });
+    let e = super::run::setup(&unread, Trust::Primary)
+        .err()
+        .unwrap()
+        .to_string();
+    assert!(
+        e.contains("simulation.mesh_stiffness") && e.contains("fe:k.csv"),
+        "{e}"
+    );
+    let soft = with_fe_table(held_pinion_step(""), &[0.01]);
+    let e = super::run::setup(&soft, Trust::Primary)
+        .err()
+        .unwrap()
+        .to_string();
+    assert!(
+        e.contains("simulation.mesh_stiffness") && e.contains("0.1 m"),
+        "{e}"
+    );
+}
