@@ -135,6 +135,11 @@ pub struct FeArgs {
     /// Roll positions over one mesh cycle (one pinion pitch).
     #[arg(long, default_value_t = 5)]
     pub positions: usize,
+    /// Solve one position at this pinion roll, degrees (the roll of the
+    /// TCA and of `--positions`, whose first position is 0), instead of
+    /// `--positions`.
+    #[arg(long, value_name = "DEG", conflicts_with = "positions", allow_hyphen_values = true)]
+    pub roll: Option<f64>,
     /// Mesh level: coarse, medium or fine (element counts in the README).
     #[arg(long, default_value = "medium")]
     pub mesh: String,
@@ -549,7 +554,8 @@ pub fn run(cli: Cli) -> Result<String, Error> {
         Command::Fe(a) => {
             let spec = read_spec(&a.file)?;
             let req = jobs::fe::FeRequest {
-                positions: a.positions,
+                positions: if a.roll.is_some() { 1 } else { a.positions },
+                roll_deg: a.roll,
                 teeth: a.teeth,
                 level: jobs::fe::parse_level(&a.mesh)?,
                 mounting: a.mounting.mounting(0.0),

@@ -165,6 +165,24 @@ fn missing_solver_is_exit_2_with_the_install_hint() {
         err.contains("--mesh") && err.contains("coarse, medium or fine"),
         "{err}"
     );
+    // A roll past a turn, and work past the element budget (24 positions
+    // x 2 members x 7 teeth x 1032 elements of a plain fine tooth =
+    // 346 752 > 200 000), are refused naming the options and the numbers.
+    for (args, says) in [
+        (vec!["--roll", "400"], "--roll"),
+        (
+            vec!["--mesh", "fine", "--teeth", "7", "--positions", "24"],
+            "346752 elements",
+        ),
+    ] {
+        let mut all = vec!["fe", "g.toml", "--out", "out"];
+        all.extend(args);
+        let out = bevelforge(&all, &dir);
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(2), "{err}");
+        assert!(err.contains(says), "{err}");
+        assert!(files_under(&dir.join("out")).is_empty());
+    }
 }
 
 /// The Gleason 20:40 pair at 50 N*m, coarse mesh, one roll position: the
@@ -288,4 +306,135 @@ fn a_bad_fe_stiffness_table_is_exit_2() {
         );
         assert!(files_under(&dir.join("out")).is_empty());
     }
+}
+
+/// Where the Gleason 20:40 pair at 50 N*m is in single-pair contact with
+/// its contact line nearest the pitch cone: the pinion roll (deg, as
+/// `--roll` takes it) and the Hertz line-contact p0 (MPa) at that point.
+///
+/// Hertz (Johnson 1985, eq. 4.43-4.45): p0 = sqrt(w E* / (pi rho)). The
+/// flank is the cone from the apex over a spherical involute, so its
+/// radius of curvature across the profile at cone distance R is R tan psi,
+/// psi the arc from the point to its tangent point on the base circle, with
+/// cos g = cos delta_b cos psi for a point at polar angle g (the right
+/// spherical triangle axis - tangent point - point; at the pitch point this
+/// is Tredgold's R tan(delta) sin(alpha) to first order, ISO 10300-1 annex
+/// A's virtual gear). Along the line of action psi1 + psi2 stays that of
+/// the pitch point. Load: with the whole torque on one pair and the load
+/// per length growing as R (a rigid rotation approaches each section in
+/// proportion to R), w at mid-face is T1 / (Rm sin delta_b1 b).
+fn single_pair_position(toml: &str) -> (f64, f64) {
+    use bevelforge::design::stated::{design_spec, Trust};
+    use bevelforge::kinematics::{Mounting, TcaMesh};
+    use bevelforge::model::pair_models;
+    let spec = bevelforge::spec::parse_toml(toml).unwrap();
+    let design = design_spec(&spec, Trust::Primary).unwrap();
+    let models = pair_models(&design, &spec).unwrap();
+    let (p, g) = (&models[0].tooth, &models[1].tooth);
+    let tca = TcaMesh::new(p, g, design.shaft_angle, Mounting::default(), 8);
+    let (d1, d2) = (design.pinion.pitch_angle, design.gear.pitch_angle);
+    let (b1, b2) = (design.pinion.base_angle, design.gear.base_angle);
+    let pitch = p.pitch();
+    let mut best = (f64::INFINITY, 0.0, 0.0);
+    for i in 0..=360 {
+        let phi = (i as f64 / 360.0 - 0.5) * 2.0 * pitch;
+        let s = tca.at(phi);
+        if s.pairs_in_contact.len() != 1 {
+            continue;
+        }
+        let c = s
+            .contact
+            .iter()
+            .min_by(|a, b| (a.t - 0.5).abs().total_cmp(&(b.t - 0.5).abs()))
+            .unwrap();
+        if (c.polar - d1).abs() < best.0 {
+            best = ((c.polar - d1).abs(), phi, c.polar);
+        }
+    }
+    let (_, phi, g1) = best;
+    let psi = |g: f64, db: f64| (g.cos() / db.cos()).acos();
+    let psi1 = psi(g1, b1);
+    let psi2 = psi(d1, b1) + psi(d2, b2) - psi1;
+    let rm = design.mean_cone_distance;
+    let (r1, r2) = (rm * psi1.tan(), rm * psi2.tan());
+    let rho = r1 * r2 / (r1 + r2);
+    // Two steels, E 206 GPa, nu 0.3 (the template's default material).
+    let e_star = 0.5 * 206_000.0 / (1.0 - 0.09);
+    let t1 = spec.load.torque_pinion.unwrap() * 1000.0;
+    let w = t1 / (rm * b1.sin() * design.face_width);
+    (phi.to_degrees(), (w * e_star / (std::f64::consts::PI * rho)).sqrt())
+}
+
+/// Runs `fe` on one position with the mesh level given, 1 tooth a member
+/// (single-pair contact: the neighbours carry nothing), and returns fe.json.
+fn fe_at(dir: &std::path::Path, file: &str, roll: f64, mesh: &str) -> serde_json::Value {
+    let roll = format!("{roll}");
+    let out = bevelforge(
+        &[
+            "fe", file, "--out", "out", "--mesh", mesh, "--teeth", "1", "--roll", &roll,
+        ],
+        dir,
+    );
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(0), "{err}");
+    let path = dir.join("out/gleason_20x40/fe/fe.json");
+    serde_json::from_str(&std::fs::read_to_string(path).unwrap()).unwrap()
+}
+
+/// (t, pressure MPa) along the most loaded pinion flank, toe to heel.
+fn path_of(json: &serde_json::Value) -> Vec<(f64, f64)> {
+    let paths = json["positions"][0]["paths"].as_array().unwrap();
+    let best = paths
+        .iter()
+        .max_by(|a, b| {
+            let m = |p: &serde_json::Value| {
+                p["pressure_mpa"]
+                    .as_array()
+                    .unwrap()
+                    .iter()
+                    .map(|v| v.as_f64().unwrap())
+                    .fold(0.0, f64::max)
+            };
+            m(a).total_cmp(&m(b))
+        })
+        .unwrap();
+    let t = best["t"].as_array().unwrap();
+    let p = best["pressure_mpa"].as_array().unwrap();
+    t.iter()
+        .zip(p)
+        .map(|(t, p)| (t.as_f64().unwrap(), p.as_f64().unwrap()))
+        .collect()
+}
+
+/// Issue 11: the Gleason 20:40 pair at 50 N*m, coarse mesh (the level whose
+/// peak is within 5 % of the fine one: README, FE, convergence), at the roll
+/// of single-pair contact nearest the pitch point. The FE pressure at
+/// mid-face is within 10 % of the Hertz line-contact p0 there (670 MPa,
+/// [`single_pair_position`]), and without crowning the pressure rises
+/// toward both ends of the face (the end peaks of a finite line contact:
+/// Johnson 1985, sec. 5.9): the largest over each end's 15 % of the face
+/// exceeds the mid-face value. Cost: one ccx solve of ~11 k nodes, 20-60 s.
+#[test]
+fn gleason_mid_face_pressure_matches_hertz_and_peaks_at_the_ends() {
+    let dir = common::scratch("fe-tests", "gleason-hertz");
+    gleason_50nm(&dir);
+    let text = std::fs::read_to_string(dir.join("g.toml")).unwrap();
+    let (roll, p0) = single_pair_position(&text);
+    let json = fe_at(&dir, "g.toml", roll, "coarse");
+    let path = path_of(&json);
+    let mid = path
+        .iter()
+        .min_by(|a, b| (a.0 - 0.5).abs().total_cmp(&(b.0 - 0.5).abs()))
+        .unwrap()
+        .1;
+    let end = |keep: &dyn Fn(f64) -> bool| {
+        path.iter()
+            .filter(|(t, _)| keep(*t))
+            .map(|(_, p)| *p)
+            .fold(0.0, f64::max)
+    };
+    let (toe, heel) = (end(&|t| t <= 0.15), end(&|t| t >= 0.85));
+    eprintln!("roll {roll:.3} deg: Hertz p0 {p0:.1} MPa, FE mid-face {mid:.1}, toe {toe:.1}, heel {heel:.1}");
+    assert!((mid / p0 - 1.0).abs() < 0.10, "{mid} vs {p0}");
+    assert!(toe > mid && heel > mid, "{toe} {mid} {heel}");
 }

@@ -23,11 +23,15 @@ pub struct Density {
     pub across: usize,
     /// Up the fillet.
     pub fillet: usize,
-    /// Up the flank, fillet to tip, outside the contact band.
+    /// Up the flank, fillet to tip: the whole flank of a tooth without a
+    /// band; on a tooth with one, the elements on each side of the band
+    /// (growing away from it at most 2 times an element).
     pub flank: usize,
-    /// Up the flank inside the contact band (uniform, fine), on teeth in
-    /// contact; other teeth spread these over the whole flank.
-    pub band: usize,
+    /// Elements per Hertz half-width b inside the contact band of a tooth
+    /// in contact: across the profile (uniform, size b / n) and in the
+    /// layers under the loaded flank (first layer b / n, growing 1.2 times
+    /// a layer to 3 b deep). Teeth not in contact have no band.
+    pub per_half_width: usize,
     /// Along the face, toe to heel.
     pub along: usize,
     /// Through the rim.
@@ -55,37 +59,37 @@ impl Level {
                 across: 4,
                 fillet: 2,
                 flank: 6,
-                band: 6,
+                per_half_width: 1,
                 along: 8,
                 rim: 2,
                 land: 1,
             },
             Level::Medium => Density {
+                across: 4,
+                fillet: 3,
+                flank: 6,
+                per_half_width: 2,
+                along: 10,
+                rim: 2,
+                land: 1,
+            },
+            Level::Fine => Density {
                 across: 6,
                 fillet: 3,
                 flank: 8,
-                band: 10,
+                per_half_width: 3,
                 along: 12,
                 rim: 2,
-                land: 2,
-            },
-            Level::Fine => Density {
-                across: 8,
-                fillet: 4,
-                flank: 10,
-                band: 16,
-                along: 20,
-                rim: 3,
                 land: 2,
             },
         }
     }
 
-    /// Elements per tooth (tooth block plus its rim pitch).
+    /// Elements of a tooth without a contact band (tooth block plus its
+    /// rim pitch).
     pub fn elements_per_tooth(self) -> usize {
         let d = self.density();
-        d.across * (d.fillet + d.flank + d.band) * d.along
-            + (d.across + 2 * d.land) * d.rim * d.along
+        d.across * (d.fillet + d.flank) * d.along + (d.across + 2 * d.land) * d.rim * d.along
     }
 
     /// Name as the option spells it.
@@ -139,58 +143,67 @@ pub struct MemberMesh {
     pub fillet_top: f64,
 }
 
-/// A band of the flank (in the flank parameter s, 0 at the fillet, 1 at the
-/// tip) meshed finely: where the contact line lies at this roll position.
+/// The finely meshed contact zone of a tooth in contact at this roll
+/// position: a band up the flank (in the flank parameter s, 0 at the
+/// fillet, 1 at the tip) where the contact line lies, meshed in uniform
+/// cells, and layers under the loaded flank. Sizes are fractions of the
+/// flank's length (s) and of the tooth's thickness (u) at mid-face, so they
+/// scale with the cone distance as the Hertz strip does (w and rho both
+/// grow as R, so b grows as R).
 #[derive(Debug, Clone, Copy)]
 pub struct Band {
     /// Lower end, 0..1.
     pub from: f64,
     /// Upper end, 0..1.
     pub to: f64,
+    /// Cell size up the profile inside the band, s fraction.
+    pub cell: f64,
+    /// The loaded flank.
+    pub flank: Flank,
+    /// First layer under the loaded flank, fraction of the tooth thickness.
+    pub layer: f64,
+    /// Depth of the fine layers, fraction of the tooth thickness.
+    pub depth: f64,
 }
 
-/// Flank node parameters on [0, 1] (2n + 1 values for n = flank + band
-/// elements): with a band, `band` uniform elements inside it and the rest
-/// growing geometrically away from it on either side (split by length);
-/// without, uniform.
-fn flank_params(d: Density, band: Option<Band>) -> Vec<f64> {
-    let n = d.flank + d.band;
-    let Some(b) = band else {
-        return graded(n, 1.0);
-    };
-    let (lo, hi) = (b.from.clamp(0.0, 1.0), b.to.clamp(0.0, 1.0));
-    let h = (hi - lo) / d.band as f64;
-    // Elements below and above, in proportion to the lengths left.
-    let (l1, l2) = (lo, 1.0 - hi);
-    let n1 = if l1 > 1e-9 && l2 > 1e-9 {
-        ((d.flank as f64 * l1 / (l1 + l2)).round() as usize).clamp(1, d.flank - 1)
-    } else if l1 > 1e-9 {
-        d.flank
-    } else {
-        0
-    };
-    let n2 = d.flank - n1;
-    // Sizes h g, h g^2, ..., h g^n summing to len.
-    let grow = |len: f64, n: usize| -> Vec<f64> {
-        if n == 0 {
-            return vec![];
+/// Growth factor of element sizes away from the band (up the profile).
+const GROWTH_AWAY: f64 = 2.0;
+/// Growth factor of the fine layers under the loaded flank.
+const GROWTH_LAYERS: f64 = 1.2;
+
+/// Sizes h g, h g^2, ..., h g^n summing to `len` (g found by bisection).
+fn grow(h: f64, len: f64, n: usize) -> Vec<f64> {
+    if n == 0 {
+        return vec![];
+    }
+    let f = |g: f64| (1..=n).map(|i| h * g.powi(i as i32)).sum::<f64>() - len;
+    let (mut a, mut c) = (1e-3, 20.0);
+    for _ in 0..200 {
+        let m = 0.5 * (a + c);
+        if f(m) > 0.0 {
+            c = m;
+        } else {
+            a = m;
         }
-        let f = |g: f64| (1..=n).map(|i| h * g.powi(i as i32)).sum::<f64>() - len;
-        let (mut a, mut c) = (1e-3, 20.0);
-        for _ in 0..200 {
-            let m = 0.5 * (a + c);
-            if f(m) > 0.0 {
-                c = m;
-            } else {
-                a = m;
-            }
-        }
-        let g = 0.5 * (a + c);
-        (1..=n).map(|i| h * g.powi(i as i32)).collect()
-    };
-    let mut sizes: Vec<f64> = grow(l1, n1).into_iter().rev().collect();
-    sizes.extend(std::iter::repeat_n(h, d.band));
-    sizes.extend(grow(l2, n2));
+    }
+    let g = 0.5 * (a + c);
+    (1..=n).map(|i| h * g.powi(i as i32)).collect()
+}
+
+/// Elements that grow from size `h` by at most `g` each to fill `len`
+/// (at least `min`).
+fn count_to_fill(h: f64, len: f64, g: f64, min: usize) -> usize {
+    if len <= 1e-12 {
+        return 0;
+    }
+    // h g (g^n - 1) / (g - 1) >= len.
+    let n = (1.0 + len * (g - 1.0) / (h * g)).ln() / g.ln();
+    (n.ceil() as usize).max(min)
+}
+
+/// Node parameters (corners and mid-edge points, 2n + 1 values on [0, 1])
+/// from element sizes.
+fn params_of(sizes: &[f64]) -> Vec<f64> {
     let total: f64 = sizes.iter().sum();
     let mut out = vec![0.0];
     let mut s = 0.0;
@@ -203,6 +216,53 @@ fn flank_params(d: Density, band: Option<Band>) -> Vec<f64> {
     out
 }
 
+/// Flank node parameters on [0, 1]: with a band, uniform cells inside it
+/// and elements growing geometrically away from it on either side (at
+/// least `d.flank` a side where there is room, growth at most
+/// [`GROWTH_AWAY`]); without, `d.flank` uniform elements.
+fn flank_params(d: Density, band: Option<Band>) -> Vec<f64> {
+    let Some(b) = band else {
+        return graded(d.flank, 1.0);
+    };
+    let (lo, hi) = (b.from.clamp(0.0, 1.0), b.to.clamp(0.0, 1.0));
+    // (The 1e-9 keeps a band of exactly k cells at k.)
+    let n_band = ((hi - lo) / b.cell - 1e-9).ceil().max(1.0) as usize;
+    let h = (hi - lo) / n_band as f64;
+    // A side takes at least its share of d.flank (by length).
+    let side = |len: f64| {
+        let share = (d.flank as f64 * len).ceil() as usize;
+        grow(h, len, count_to_fill(h, len, GROWTH_AWAY, share))
+    };
+    let mut sizes: Vec<f64> = side(lo).into_iter().rev().collect();
+    sizes.extend(std::iter::repeat_n(h, n_band));
+    sizes.extend(side(1.0 - hi));
+    params_of(&sizes)
+}
+
+/// Across-the-tooth node parameters (u: 0 the right flank, 1 the left):
+/// without a band, `d.across` elements graded toward both flanks (first
+/// layer about 1/20 of the middle one); with one, fine layers under the
+/// loaded flank (first `band.layer`, growing [`GROWTH_LAYERS`] to
+/// `band.depth`), then elements growing toward the other flank.
+fn across_params(d: Density, band: Option<Band>) -> Vec<f64> {
+    let Some(b) = band else {
+        return graded_both(d.across.max(2) & !1, 20.0);
+    };
+    // The first layer, then layers growing at most GROWTH_LAYERS to the depth.
+    let rest = (b.depth - b.layer).max(0.0);
+    let mut sizes = vec![b.layer];
+    sizes.extend(grow(b.layer, rest, count_to_fill(b.layer, rest, GROWTH_LAYERS, 0)).iter());
+    let last = *sizes.last().unwrap();
+    let used: f64 = sizes.iter().sum();
+    sizes.extend(grow(last, (1.0 - used).max(0.0), d.across.max(2)));
+    if b.flank == Flank::Right {
+        params_of(&sizes)
+    } else {
+        sizes.reverse();
+        params_of(&sizes)
+    }
+}
+
 /// Meshes teeth `teeth` (tooth numbers, consecutive) of `model`; `band`
 /// gives the finely meshed contact band of a tooth, if any.
 pub fn member_mesh(
@@ -213,12 +273,13 @@ pub fn member_mesh(
 ) -> MemberMesh {
     let tooth = &model.tooth;
     let pitch = tooth.pitch();
-    // Heights: the fillet takes a share of h proportional to its element count.
-    let hf = d.fillet as f64 / (d.fillet + d.flank + d.band) as f64;
-    // Across the tooth: the first layer under each flank about 1/20 of the
-    // middle one (the Hertz field lies within a few half-widths).
-    let us = graded_both(d.across.max(2) & !1, 20.0);
-    let ts = graded(d.along, 1.0);
+    // Heights: the fillet takes a share of the parameter h in proportion
+    // to its element count on a tooth without a band (a parameter split
+    // only: the sizes come from the parameter lists).
+    let hf = d.fillet as f64 / (d.fillet + d.flank) as f64;
+    // Along the face: finer toward toe and heel (the end peaks of an
+    // uncrowned line contact lie within a few b of the ends).
+    let ts = graded_both(d.along.max(2) & !1, 3.0);
     // The right side's point at height h.
     let side = |h: f64, t: f64| -> V3 {
         if h <= hf {
@@ -235,17 +296,19 @@ pub fn member_mesh(
     let mid = side(0.0, 0.5);
     let whole = (model.ring_point(RingFace::Tip, 0.5, 0.5) - mid).norm();
     let rim_angle = whole / mid.norm();
-    // Rim parameter across one pitch: right land, under the tooth, left land.
     let land = graded(d.land, 1.0);
-    let mut us_rim: Vec<f64> = land.clone();
-    us_rim.extend(us.iter().skip(1).map(|u| 1.0 + u));
-    us_rim.extend(land.iter().skip(1).map(|u| 2.0 + u));
     let ws = graded(d.rim, 1.0);
 
     let mut mesh = HexMesh::default();
     let mut blocks: Vec<(i64, Block, Block, Vec<f64>)> = Vec::new();
     for &k in teeth {
         let turn = k as f64 * pitch;
+        let us = across_params(d, band(k));
+        // Rim parameter across one pitch: right land, under the tooth, left
+        // land (the lands' sides are shared with the neighbours' rims).
+        let mut us_rim: Vec<f64> = land.clone();
+        us_rim.extend(us.iter().skip(1).map(|u| 1.0 + u));
+        us_rim.extend(land.iter().skip(1).map(|u| 2.0 + u));
         let mut hs: Vec<f64> = graded(d.fillet, 1.0).iter().map(|x| x * hf).collect();
         hs.extend(
             flank_params(d, band(k))
@@ -285,8 +348,7 @@ pub fn member_mesh(
         rim_nodes: vec![],
         fillet_top: hf,
     };
-    let nh = 2 * (d.fillet + d.flank + d.band);
-    let nt = 2 * d.along;
+    let nt = ts.len() - 1;
     for (k, tb, rb, hs) in &blocks {
         for (s, flank) in [
             (BlockSide::UMin, Flank::Right),
@@ -300,7 +362,7 @@ pub fn member_mesh(
                 }
             }
             let i = if s == BlockSide::UMin { 0 } else { 2 * tb.n[0] };
-            for (j, &h) in hs.iter().enumerate().take(nh + 1) {
+            for (j, &h) in hs.iter().enumerate() {
                 for (l, &t) in ts.iter().enumerate().take(nt + 1) {
                     if let Some(n) = tb.node(i, j, l) {
                         let sn = SurfaceNode {
@@ -346,31 +408,92 @@ mod tests {
     /// Jacobian at nodes and Gauss points); the element count is the
     /// documented one; welding leaves the count a conforming structured
     /// mesh has; the flank nodes lie on the analytic flank.
+    fn sizes(p: &[f64]) -> Vec<f64> {
+        p.chunks(2)
+            .zip(p.chunks(2).skip(1))
+            .map(|(a, b)| b[0] - a[0])
+            .collect()
+    }
+
+    const BAND: Band = Band {
+        from: 0.3,
+        to: 0.4,
+        cell: 0.01,
+        flank: Flank::Left,
+        layer: 0.01,
+        depth: 0.1,
+    };
+
+    /// The band is cut into cells of the size asked (0.1 / 0.01 = 10), no
+    /// element is smaller, neighbours differ at most by the growth
+    /// allowed, and the sizes fill the flank.
     #[test]
     fn flank_band_is_uniform_and_fine() {
         let d = Level::Medium.density();
-        let p = flank_params(d, Some(Band { from: 0.3, to: 0.4 }));
-        assert_eq!(p.len(), 2 * (d.flank + d.band) + 1);
-        let sizes: Vec<f64> = p
-            .chunks(2)
-            .zip(p.chunks(2).skip(1))
-            .map(|(a, b)| b[0] - a[0])
-            .collect();
-        let inside: Vec<&f64> = sizes.iter().filter(|s| (**s - 0.01).abs() < 1e-9).collect();
-        assert_eq!(inside.len(), d.band, "{sizes:?}");
-        assert!(sizes.iter().all(|s| *s >= 0.01 - 1e-9));
-        assert!((sizes.iter().sum::<f64>() - 1.0).abs() < 1e-12);
+        let e = sizes(&flank_params(d, Some(BAND)));
+        let inside = e.iter().filter(|s| (**s - 0.01).abs() < 1e-9).count();
+        assert_eq!(inside, 10, "{e:?}");
+        assert!(e.iter().all(|s| *s >= 0.01 - 1e-9));
+        for w in e.windows(2) {
+            let r = w[1].max(w[0]) / w[1].min(w[0]);
+            assert!(r <= GROWTH_AWAY + 1e-9, "{r} in {e:?}");
+        }
+        assert!((e.iter().sum::<f64>() - 1.0).abs() < 1e-12);
+        // Without a band: d.flank uniform elements.
+        let plain = sizes(&flank_params(d, None));
+        assert_eq!(plain.len(), d.flank);
+        assert!(plain.iter().all(|s| (s - 1.0 / d.flank as f64).abs() < 1e-12));
+    }
+
+    /// Under the loaded (left, u = 1) flank: the first layer is the one
+    /// asked, the layers grow at most 1.2 times to the depth asked, and the
+    /// right flank takes the mirror image.
+    #[test]
+    fn layers_under_the_loaded_flank() {
+        let d = Level::Medium.density();
+        let e = sizes(&across_params(d, Some(BAND)));
+        assert!((e.last().unwrap() - 0.01).abs() < 1e-12, "{e:?}");
+        let mut depth = 0.0;
+        for w in e.windows(2).rev() {
+            depth += w[1];
+            if depth >= 0.1 - 1e-12 {
+                break;
+            }
+            assert!(w[0] / w[1] <= GROWTH_LAYERS + 1e-9, "{e:?}");
+        }
+        assert!((e.iter().sum::<f64>() - 1.0).abs() < 1e-12);
+        let right = sizes(&across_params(d, Some(Band { flank: Flank::Right, ..BAND })));
+        let mirrored: Vec<f64> = e.iter().rev().copied().collect();
+        for (a, b) in right.iter().zip(&mirrored) {
+            assert!((a - b).abs() < 1e-12);
+        }
     }
 
     #[test]
     fn seed001_teeth_mesh_validly() {
         let m = models(include_str!("../../templates/seed001_17x35.toml"));
         for model in &m {
-            let band = |k: i64| (k == 0).then_some(Band { from: 0.4, to: 0.5 });
+            let band = |k: i64| {
+                (k == 0).then_some(Band {
+                    from: 0.4,
+                    to: 0.5,
+                    cell: 0.02,
+                    ..BAND
+                })
+            };
             let mm = member_mesh(model, &[-1, 0, 1], Level::Coarse.density(), &band);
+            // Two plain teeth and one with the band: 5 cells in the band,
+            // layers: 0.01, then 6 growing at most 1.2 times to fill the
+            // other 0.09 (0.01 (1.2 + ... + 1.2^5) = 0.089 falls short),
+            // 7 in all, before the d.across others.
+            let d = Level::Coarse.density();
+            let band_tooth = (7 + d.across)
+                * (d.fillet + flank_params(d, band(0)).len() / 2)
+                * d.along
+                + (7 + d.across + 2 * d.land) * d.rim * d.along;
             assert_eq!(
                 mm.mesh.elements.len(),
-                3 * Level::Coarse.elements_per_tooth()
+                2 * Level::Coarse.elements_per_tooth() + band_tooth
             );
             assert!(mm.mesh.min_jacobian() > 0.0);
             // Every node used by some element (welding left no orphan).

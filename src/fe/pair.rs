@@ -8,7 +8,7 @@
 //!
 //! Units: mm, N, MPa, rad.
 
-use super::gear::{member_mesh, Band, Density, MemberMesh, SurfaceNode};
+use super::gear::{member_mesh, Band, Density, Flank, MemberMesh, SurfaceNode};
 use super::inp::{
     ConcentratedLoad, ContactLaw, ContactPair, Deck, Elastic, Fix, RigidBody, SolidSection, Step,
     Target,
@@ -35,6 +35,10 @@ pub struct PairSettings {
     pub e_star_mpa: f64,
     /// Nominal Hertz half-width at mid-face, mm (for the penalty).
     pub hertz_half_width_mm: f64,
+    /// Half-width the contact bands are sized by, mm: the nominal one, or
+    /// more where the load gathers (crowned teeth: an ellipse carries the
+    /// load, wider than the uniform strip).
+    pub band_half_width_mm: f64,
     /// Mounting errors (mm, rad).
     pub mounting: Mounting,
     /// Coulomb friction, 1; `None` frictionless.
@@ -48,6 +52,25 @@ pub struct PairSettings {
 /// enough for ccx's contact iterations to converge on coarse flanks.
 pub fn penalty(e_star: f64, b: f64) -> f64 {
     30.0 * e_star / b
+}
+
+/// The Hertz line contact at mid-face with the pinion torque `t1` (N*mm)
+/// on one pair spread uniformly over the face: normal force T1 / (Rm sin
+/// delta_b1), the flanks' radii at the pitch point (Tredgold's virtual
+/// spur gear, `stress::hertz::flank_radius`), contact modulus `e_star`
+/// (MPa). Its half-width sizes the penalty and the contact bands.
+pub fn nominal_contact(
+    design: &PairDesign,
+    t1: f64,
+    e_star: f64,
+) -> crate::stress::hertz::LineContact {
+    let rm = design.mean_cone_distance;
+    let fn_nom = t1 / (rm * design.pinion.base_angle.sin());
+    let rho = |m: &crate::design::MemberDesign| {
+        crate::stress::hertz::flank_radius(rm, m.pitch_angle, m.base_angle)
+    };
+    let (r1, r2) = (rho(&design.pinion), rho(&design.gear));
+    crate::stress::hertz::line_contact(fn_nom / design.face_width, r1 * r2 / (r1 + r2), e_star)
 }
 
 /// Initial overclosure of the drive contact, as a gear rotation times the
@@ -118,27 +141,45 @@ fn to_world(mesh: &HexMesh, f: &dyn Fn(&V3) -> V3) -> Vec<[f64; 3]> {
         .collect()
 }
 
-/// The flank band (flank parameter s of the right flank's map, mirrored
-/// on the left) of each tooth in unloaded contact, per member: the TCA's
-/// contact points on the pinion's drive flank, carried into the gear's
-/// frame, widened by 4 Hertz half-widths either side (the loaded strip
-/// is about 2 b wide; the margin covers its drift under load).
+/// Half the extra height of a contact band beyond the unloaded contact
+/// points, in Hertz half-widths b: the loaded strip spans 2 b around the
+/// line; 3 b a side also covers its drift under load.
+pub const BAND_MARGIN_B: f64 = 3.0;
+
+/// Depth of the fine layers under a loaded flank, in b: the Hertz stress
+/// field has its largest shear at 0.78 b and has decayed to a tenth of p0
+/// by about 3 b (Johnson 1985, sec. 4.3, fig. 4.5).
+pub const LAYER_DEPTH_B: f64 = 3.0;
+
+/// The contact band of each tooth in unloaded contact, per member: the
+/// TCA's contact points on the pinion's drive flank carried into the
+/// gear's frame, their range of the flank parameter s widened by
+/// [`BAND_MARGIN_B`] a side, cells of b / `per_b` up the profile, layers of
+/// b / `per_b` under the loaded flank to [`LAYER_DEPTH_B`] deep.
 fn contact_bands(
     models: &[GearModel; 2],
     state: &crate::kinematics::StepResult,
     pl: &Placement,
     b: f64,
+    per_b: usize,
 ) -> [Vec<(i64, Band)>; 2] {
-    let mut out: [Vec<(i64, (f64, f64))>; 2] = [vec![], vec![]];
-    let s_of = |model: &GearModel, x: &V3| -> (i64, f64) {
+    let mut out: [Vec<(i64, (f64, f64), Flank)>; 2] = [vec![], vec![]];
+    let s_of = |model: &GearModel, x: &V3| -> (i64, f64, Flank) {
         let tooth = &model.tooth;
         let prof = &tooth.profile;
-        let k = (crate::geom::azimuth(x) / tooth.pitch()).round() as i64;
+        let a = crate::geom::azimuth(x);
+        let k = (a / tooth.pitch()).round() as i64;
+        // The right flank lies at negative azimuth from the tooth's centre.
+        let flank = if a - k as f64 * tooth.pitch() < 0.0 {
+            Flank::Right
+        } else {
+            Flank::Left
+        };
         let t = tooth.ends.along_dir(&x.normalize(), 0.0);
         let t = ((x.norm() - t) / (tooth.ends.along_dir(&x.normalize(), 1.0) - t)).clamp(0.0, 1.0);
         let u = prof.flank_param_at_polar(crate::geom::polar(x));
         let tip = tooth.tip_at(t).flank_param;
-        (k, (u - prof.flank_start) / (tip - prof.flank_start))
+        (k, (u - prof.flank_start) / (tip - prof.flank_start), flank)
     };
     for c in &state.contact {
         let tooth = &models[0].tooth;
@@ -147,27 +188,37 @@ fn contact_bands(
         let x = rotate_z(&x, c.pinion_tooth as f64 * tooth.pitch());
         let xg = pl.pinion_to_gear(&x);
         for (member, point) in [(0usize, x), (1, xg)] {
-            let (k, sv) = s_of(&models[member], &point);
-            match out[member].iter_mut().find(|(j, _)| *j == k) {
-                Some((_, r)) => *r = (r.0.min(sv), r.1.max(sv)),
-                None => out[member].push((k, (sv, sv))),
+            let (k, sv, flank) = s_of(&models[member], &point);
+            match out[member].iter_mut().find(|(j, _, _)| *j == k) {
+                Some((_, r, _)) => *r = (r.0.min(sv), r.1.max(sv)),
+                None => out[member].push((k, (sv, sv), flank)),
             }
         }
     }
-    let widen = |model: &GearModel, (lo, hi): (f64, f64)| {
+    let band = |model: &GearModel, (lo, hi): (f64, f64), flank: Flank| {
         let len = (model.ring_point(RingFace::RightFlank, 1.0, 0.5)
             - model.ring_point(RingFace::RightFlank, 0.0, 0.5))
         .norm();
-        let w = 4.0 * b / len;
+        let w = BAND_MARGIN_B * b / len;
+        // Tooth thickness at mid-face at the band's middle height.
+        let s = (0.5 * (lo + hi)).clamp(0.0, 1.0);
+        let right = model.ring_point(RingFace::RightFlank, s, 0.5);
+        let thickness = 2.0 * right.norm() * (crate::geom::azimuth(&right).abs()).sin()
+            * crate::geom::polar(&right).sin();
+        let cell = b / per_b as f64;
         Band {
             from: (lo - w).max(0.0),
             to: (hi + w).min(1.0),
+            cell: cell / len,
+            flank,
+            layer: cell / thickness,
+            depth: (LAYER_DEPTH_B * b / thickness).min(0.5),
         }
     };
     [0, 1].map(|m| {
         out[m]
             .iter()
-            .map(|(k, r)| (*k, widen(&models[m], *r)))
+            .map(|(k, r, f)| (*k, band(&models[m], *r, *f)))
             .collect()
     })
 }
@@ -199,7 +250,13 @@ pub fn pair_model(
     let target = V3::new(d1.sin(), 0.0, d1.cos()) * rm;
     let pinion_teeth = teeth_near_mesh(&models[0], &|x| pl.pinion_to_world(x), &target, s.teeth);
     let gear_teeth = teeth_near_mesh(&models[1], &|x| pl.gear_to_world(x), &target, s.teeth);
-    let bands = contact_bands(models, &state, &pl, s.hertz_half_width_mm);
+    let bands = contact_bands(
+        models,
+        &state,
+        &pl,
+        s.band_half_width_mm,
+        s.density.per_half_width,
+    );
     let zs = [p.teeth as i64, g.teeth as i64];
     let band_of = |member: usize, k: i64| {
         bands[member]

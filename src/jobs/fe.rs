@@ -28,6 +28,8 @@ use std::path::Path;
 pub struct FeRequest {
     /// Roll positions over one mesh cycle.
     pub positions: usize,
+    /// One position at this pinion roll instead, degrees.
+    pub roll_deg: Option<f64>,
     /// Teeth per member around the contact.
     pub teeth: usize,
     /// Mesh level.
@@ -56,14 +58,22 @@ pub fn parse_level(s: &str) -> Result<Level, Error> {
     }
 }
 
-/// The work budget: positions x teeth x elements per tooth, in elements
-/// solved; past it the run is refused (a fine mesh of 7 teeth at 24
-/// positions would take hours on a laptop).
-pub const ELEMENT_BUDGET: usize = 400_000;
+/// The work budget in elements solved (positions x the elements of one
+/// position's model); past it the run is refused. Checked twice: from the
+/// plain teeth's counts before anything is built, then exactly on the
+/// first position's mesh (its contact bands depend on the load) before
+/// ccx runs. One ccx solve of 5 k elements takes about 3 minutes on 2
+/// cores (README, FE), so the budget is some hours of solving.
+pub const ELEMENT_BUDGET: usize = 200_000;
 
 fn validate(r: &FeRequest) -> Result<(), Error> {
     if !(1..=24).contains(&r.positions) {
         return Err(bad("--positions", r.positions.to_string(), "1 to 24"));
+    }
+    if let Some(roll) = r.roll_deg {
+        if !(roll.is_finite() && roll.abs() <= 360.0) {
+            return Err(bad("--roll", roll.to_string(), "a pinion roll of -360 to 360 degrees"));
+        }
     }
     if !(1..=7).contains(&r.teeth) {
         return Err(bad("--teeth", r.teeth.to_string(), "1 to 7"));
@@ -84,6 +94,17 @@ fn validate(r: &FeRequest) -> Result<(), Error> {
         ));
     }
     Ok(())
+}
+
+/// LTCA's largest pressure over the middle half of the face (0.25 <= t <=
+/// 0.75), MPa.
+fn mid_face_pressure(r: &crate::ltca::PositionResult) -> f64 {
+    r.pairs
+        .iter()
+        .flat_map(|p| p.cells.iter())
+        .filter(|c| (0.25..=0.75).contains(&c.t))
+        .map(|c| c.pressure_mpa)
+        .fold(0.0, f64::max)
 }
 
 /// The analytic numbers beside the FE ones.
@@ -153,14 +174,7 @@ pub fn fe_job(spec: &PairSpec, trust: Trust, req: &FeRequest, out: &Path) -> Res
     let t1 = rating.load.torque_pinion_nm * 1000.0;
     let t2 = rating.load.torque_gear_nm * 1000.0;
     let (p, g) = (&design.pinion, &design.gear);
-    let rm = design.mean_cone_distance;
-    let fn_nom = t2 / (rm * g.base_angle.sin());
-    let rho = |m: &crate::design::MemberDesign| {
-        crate::stress::hertz::flank_radius(rm, m.pitch_angle, m.base_angle)
-    };
-    let (r1, r2) = (rho(p), rho(g));
-    let hz =
-        crate::stress::hertz::line_contact(fn_nom / design.face_width, r1 * r2 / (r1 + r2), e_star);
+    let hz = crate::fe::pair::nominal_contact(&design, t1, e_star);
     let settings = PairSettings {
         teeth: req.teeth,
         density: req.level.density(),
@@ -172,13 +186,17 @@ pub fn fe_job(spec: &PairSpec, trust: Trust, req: &FeRequest, out: &Path) -> Res
         }),
         e_star_mpa: e_star,
         hertz_half_width_mm: hz.half_width_mm,
+        band_half_width_mm: hz.half_width_mm,
         mounting: req.mounting,
         friction: None,
     };
     let pitch = models[0].tooth.pitch();
-    let rolls: Vec<f64> = (0..req.positions)
-        .map(|i| i as f64 * pitch / req.positions as f64)
-        .collect();
+    let rolls: Vec<f64> = match req.roll_deg {
+        Some(deg) => vec![deg.to_radians()],
+        None => (0..req.positions)
+            .map(|i| i as f64 * pitch / req.positions as f64)
+            .collect(),
+    };
     // LTCA at the same positions, for the comparison.
     let lt_opts = crate::ltca::Options {
         positions: req.positions,
@@ -190,8 +208,35 @@ pub fn fe_job(spec: &PairSpec, trust: Trust, req: &FeRequest, out: &Path) -> Res
     let mut files: Vec<(String, Vec<u8>)> = Vec::new();
     let mut results = Vec::new();
     let mut first: Option<(PairModel, frd::Frd)> = None;
+    // Each position's bands sized by the strip LTCA predicts there: at a
+    // fixed radius of curvature b = 2 rho p0 / E* (Johnson 1985, eq. 4.45)
+    // grows with the pressure, so the nominal b scaled by LTCA's largest
+    // pressure over the middle half of the face (clear of the end peaks of
+    // uncrowned teeth) over the nominal p0, never below the nominal b.
+    let at = |i: usize| PairSettings {
+        band_half_width_mm: hz.half_width_mm
+            * (mid_face_pressure(&lt[i]) / hz.peak_pressure_mpa).max(1.0),
+        ..settings
+    };
+    let mut built = Some(pair_model(&design, &models, &at(0), rolls[0]));
+    let per_position = built.as_ref().map_or(0, |m| m.deck.mesh.elements.len());
+    if per_position * rolls.len() > ELEMENT_BUDGET {
+        return Err(bad(
+            "--positions x --teeth x --mesh",
+            format!(
+                "{} positions x {per_position} elements ({} teeth, {} mesh, with the contact bands) = {} elements",
+                rolls.len(),
+                req.teeth,
+                req.level.name(),
+                per_position * rolls.len()
+            ),
+            &format!("at most {ELEMENT_BUDGET} elements solved in one run"),
+        ));
+    }
     for (i, &phi) in rolls.iter().enumerate() {
-        let model = pair_model(&design, &models, &settings, phi);
+        let model = built
+            .take()
+            .unwrap_or_else(|| pair_model(&design, &models, &at(i), phi));
         let inp = model.deck.to_inp();
         let job = format!("pos{:02}", i + 1);
         let out_ccx = run_ccx(&inp, &job, None).map_err(Error::Fe)?;
