@@ -35,9 +35,10 @@ pub struct PairSettings {
     pub e_star_mpa: f64,
     /// Nominal Hertz half-width at mid-face, mm (for the penalty).
     pub hertz_half_width_mm: f64,
-    /// Half-width the contact bands are sized by, mm: the nominal one, or
-    /// more where the load gathers (crowned teeth: an ellipse carries the
-    /// load, wider than the uniform strip).
+    /// Half-width the contact bands are sized by, mm. The job passes the
+    /// nominal one; a crowned pair's ellipse is wider than the uniform
+    /// strip and would want more (sizing it from LTCA's pressure was tried
+    /// and made the uncrowned mid-face reading worse: README, FE).
     pub band_half_width_mm: f64,
     /// Mounting errors (mm, rad).
     pub mounting: Mounting,

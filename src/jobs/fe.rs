@@ -96,17 +96,6 @@ fn validate(r: &FeRequest) -> Result<(), Error> {
     Ok(())
 }
 
-/// LTCA's largest pressure over the middle half of the face (0.25 <= t <=
-/// 0.75), MPa.
-fn mid_face_pressure(r: &crate::ltca::PositionResult) -> f64 {
-    r.pairs
-        .iter()
-        .flat_map(|p| p.cells.iter())
-        .filter(|c| (0.25..=0.75).contains(&c.t))
-        .map(|c| c.pressure_mpa)
-        .fold(0.0, f64::max)
-}
-
 /// The analytic numbers beside the FE ones.
 #[derive(Debug, Clone, Serialize)]
 pub struct Analytic {
@@ -208,17 +197,7 @@ pub fn fe_job(spec: &PairSpec, trust: Trust, req: &FeRequest, out: &Path) -> Res
     let mut files: Vec<(String, Vec<u8>)> = Vec::new();
     let mut results = Vec::new();
     let mut first: Option<(PairModel, frd::Frd)> = None;
-    // Each position's bands sized by the strip LTCA predicts there: at a
-    // fixed radius of curvature b = 2 rho p0 / E* (Johnson 1985, eq. 4.45)
-    // grows with the pressure, so the nominal b scaled by LTCA's largest
-    // pressure over the middle half of the face (clear of the end peaks of
-    // uncrowned teeth) over the nominal p0, never below the nominal b.
-    let at = |i: usize| PairSettings {
-        band_half_width_mm: hz.half_width_mm
-            * (mid_face_pressure(&lt[i]) / hz.peak_pressure_mpa).max(1.0),
-        ..settings
-    };
-    let mut built = Some(pair_model(&design, &models, &at(0), rolls[0]));
+    let mut built = Some(pair_model(&design, &models, &settings, rolls[0]));
     let per_position = built.as_ref().map_or(0, |m| m.deck.mesh.elements.len());
     if per_position * rolls.len() > ELEMENT_BUDGET {
         return Err(bad(
@@ -236,7 +215,7 @@ pub fn fe_job(spec: &PairSpec, trust: Trust, req: &FeRequest, out: &Path) -> Res
     for (i, &phi) in rolls.iter().enumerate() {
         let model = built
             .take()
-            .unwrap_or_else(|| pair_model(&design, &models, &at(i), phi));
+            .unwrap_or_else(|| pair_model(&design, &models, &settings, phi));
         let inp = model.deck.to_inp();
         let job = format!("pos{:02}", i + 1);
         let out_ccx = run_ccx(&inp, &job, None).map_err(Error::Fe)?;
