@@ -138,7 +138,12 @@ pub struct FeArgs {
     /// Solve one position at this pinion roll, degrees (the roll of the
     /// TCA and of `--positions`, whose first position is 0), instead of
     /// `--positions`.
-    #[arg(long, value_name = "DEG", conflicts_with = "positions", allow_hyphen_values = true)]
+    #[arg(
+        long,
+        value_name = "DEG",
+        conflicts_with = "positions",
+        allow_hyphen_values = true
+    )]
     pub roll: Option<f64>,
     /// Mesh level: coarse, medium or fine (element counts in the README).
     #[arg(long, default_value = "medium")]

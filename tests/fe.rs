@@ -362,7 +362,10 @@ fn single_pair_position(toml: &str) -> (f64, f64) {
     let e_star = 0.5 * 206_000.0 / (1.0 - 0.09);
     let t1 = spec.load.torque_pinion.unwrap() * 1000.0;
     let w = t1 / (rm * b1.sin() * design.face_width);
-    (phi.to_degrees(), (w * e_star / (std::f64::consts::PI * rho)).sqrt())
+    (
+        phi.to_degrees(),
+        (w * e_star / (std::f64::consts::PI * rho)).sqrt(),
+    )
 }
 
 /// Runs `fe` on one position with the mesh level given, 1 tooth a member
@@ -437,4 +440,66 @@ fn gleason_mid_face_pressure_matches_hertz_and_peaks_at_the_ends() {
     eprintln!("roll {roll:.3} deg: Hertz p0 {p0:.1} MPa, FE mid-face {mid:.1}, toe {toe:.1}, heel {heel:.1}");
     assert!((mid / p0 - 1.0).abs() < 0.10, "{mid} vs {p0}");
     assert!(toe > mid && heel > mid, "{toe} {mid} {heel}");
+}
+
+/// Issue 11, crowned teeth: the Gleason 20:40 pair at 50 N*m with 0.015 mm
+/// of lengthwise crowning on the pinion, at roll 0, where LTCA puts the
+/// whole load on one pair with its peak at mid-face (both checked here from
+/// `bevelforge ltca`), coarse mesh, one tooth a member. The FE pressure at
+/// mid-face is within 15 % of LTCA's peak, and neither end of the face
+/// carries pressure (the crowned contact is an ellipse inside the face,
+/// where the uncrowned line contact has its end peaks). Not checked, and
+/// not true on this mesh: that the FE's largest nodal pressure is at
+/// mid-face. It is an overshoot of the extrapolated nodal pressure at the
+/// contact's toe end (README, FE). Cost: one ccx solve of ~10 k nodes,
+/// 90-120 s, and LTCA at one position, about 2 s.
+#[test]
+fn crowned_gleason_mid_face_pressure_matches_ltca() {
+    let dir = common::scratch("fe-tests", "gleason-crowned");
+    gleason_50nm(&dir);
+    let text = std::fs::read_to_string(dir.join("g.toml")).unwrap();
+    assert!(text.contains("[pinion]\n"));
+    let text = text.replace("[pinion]\n", "[pinion]\ncrowning = 0.015\n");
+    std::fs::write(dir.join("g.toml"), text).unwrap();
+    let out = bevelforge(&["ltca", "g.toml", "--out", "lt", "--positions", "1"], &dir);
+    assert_eq!(
+        out.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let lt: serde_json::Value = serde_json::from_str(
+        &std::fs::read_to_string(dir.join("lt/gleason_20x40/ltca/ltca.json")).unwrap(),
+    )
+    .unwrap();
+    let pos = &lt["positions"][0];
+    let pairs = pos["pairs"].as_array().unwrap();
+    let total: f64 = pairs.iter().map(|p| p["force_n"].as_f64().unwrap()).sum();
+    let main = pairs
+        .iter()
+        .max_by(|a, b| {
+            a["force_n"]
+                .as_f64()
+                .unwrap()
+                .total_cmp(&b["force_n"].as_f64().unwrap())
+        })
+        .unwrap();
+    assert!(
+        main["force_n"].as_f64().unwrap() / total > 0.99,
+        "{pairs:?}"
+    );
+    let t_lt = main["max_at_t"].as_f64().unwrap();
+    assert!((0.4..=0.6).contains(&t_lt), "{t_lt}");
+    let p_lt = pos["max_pressure_mpa"].as_f64().unwrap();
+    let json = fe_at(&dir, "g.toml", 0.0, "coarse");
+    let path = path_of(&json);
+    let mid = path
+        .iter()
+        .min_by(|a, b| (a.0 - 0.5).abs().total_cmp(&(b.0 - 0.5).abs()))
+        .unwrap()
+        .1;
+    eprintln!("crowned, roll 0: LTCA peak {p_lt:.1} MPa at t {t_lt:.2}, FE mid-face {mid:.1}; path {path:?}");
+    assert!((mid / p_lt - 1.0).abs() < 0.15, "{mid} vs {p_lt}");
+    assert_eq!(path.first().unwrap().1, 0.0, "{path:?}");
+    assert_eq!(path.last().unwrap().1, 0.0, "{path:?}");
 }

@@ -251,7 +251,14 @@ fn across_params(d: Density, band: Option<Band>) -> Vec<f64> {
     // The first layer, then layers growing at most GROWTH_LAYERS to the depth.
     let rest = (b.depth - b.layer).max(0.0);
     let mut sizes = vec![b.layer];
-    sizes.extend(grow(b.layer, rest, count_to_fill(b.layer, rest, GROWTH_LAYERS, 0)).iter());
+    sizes.extend(
+        grow(
+            b.layer,
+            rest,
+            count_to_fill(b.layer, rest, GROWTH_LAYERS, 0),
+        )
+        .iter(),
+    );
     let last = *sizes.last().unwrap();
     let used: f64 = sizes.iter().sum();
     sizes.extend(grow(last, (1.0 - used).max(0.0), d.across.max(2)));
@@ -442,7 +449,9 @@ mod tests {
         // Without a band: d.flank uniform elements.
         let plain = sizes(&flank_params(d, None));
         assert_eq!(plain.len(), d.flank);
-        assert!(plain.iter().all(|s| (s - 1.0 / d.flank as f64).abs() < 1e-12));
+        assert!(plain
+            .iter()
+            .all(|s| (s - 1.0 / d.flank as f64).abs() < 1e-12));
     }
 
     /// Under the loaded (left, u = 1) flank: the first layer is the one
@@ -462,7 +471,13 @@ mod tests {
             assert!(w[0] / w[1] <= GROWTH_LAYERS + 1e-9, "{e:?}");
         }
         assert!((e.iter().sum::<f64>() - 1.0).abs() < 1e-12);
-        let right = sizes(&across_params(d, Some(Band { flank: Flank::Right, ..BAND })));
+        let right = sizes(&across_params(
+            d,
+            Some(Band {
+                flank: Flank::Right,
+                ..BAND
+            }),
+        ));
         let mirrored: Vec<f64> = e.iter().rev().copied().collect();
         for (a, b) in right.iter().zip(&mirrored) {
             assert!((a - b).abs() < 1e-12);
@@ -487,10 +502,9 @@ mod tests {
             // other 0.09 (0.01 (1.2 + ... + 1.2^5) = 0.089 falls short),
             // 7 in all, before the d.across others.
             let d = Level::Coarse.density();
-            let band_tooth = (7 + d.across)
-                * (d.fillet + flank_params(d, band(0)).len() / 2)
-                * d.along
-                + (7 + d.across + 2 * d.land) * d.rim * d.along;
+            let band_tooth =
+                (7 + d.across) * (d.fillet + flank_params(d, band(0)).len() / 2) * d.along
+                    + (7 + d.across + 2 * d.land) * d.rim * d.along;
             assert_eq!(
                 mm.mesh.elements.len(),
                 2 * Level::Coarse.elements_per_tooth() + band_tooth

@@ -204,7 +204,9 @@ fn contact_bands(
         // Tooth thickness at mid-face at the band's middle height.
         let s = (0.5 * (lo + hi)).clamp(0.0, 1.0);
         let right = model.ring_point(RingFace::RightFlank, s, 0.5);
-        let thickness = 2.0 * right.norm() * (crate::geom::azimuth(&right).abs()).sin()
+        let thickness = 2.0
+            * right.norm()
+            * (crate::geom::azimuth(&right).abs()).sin()
             * crate::geom::polar(&right).sin();
         let cell = b / per_b as f64;
         Band {

@@ -72,7 +72,11 @@ fn validate(r: &FeRequest) -> Result<(), Error> {
     }
     if let Some(roll) = r.roll_deg {
         if !(roll.is_finite() && roll.abs() <= 360.0) {
-            return Err(bad("--roll", roll.to_string(), "a pinion roll of -360 to 360 degrees"));
+            return Err(bad(
+                "--roll",
+                roll.to_string(),
+                "a pinion roll of -360 to 360 degrees",
+            ));
         }
     }
     if !(1..=7).contains(&r.teeth) {
