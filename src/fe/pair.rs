@@ -164,7 +164,9 @@ fn contact_bands(
     b: f64,
     per_b: usize,
 ) -> [Vec<(i64, Band)>; 2] {
-    let mut out: [Vec<(i64, (f64, f64), Flank)>; 2] = [vec![], vec![]];
+    // Per member: (tooth, range of s, loaded flank).
+    type Seen = Vec<(i64, (f64, f64), Flank)>;
+    let mut out: [Seen; 2] = [vec![], vec![]];
     let s_of = |model: &GearModel, x: &V3| -> (i64, f64, Flank) {
         let tooth = &model.tooth;
         let prof = &tooth.profile;
