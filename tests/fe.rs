@@ -289,3 +289,40 @@ fn a_bad_fe_stiffness_table_is_exit_2() {
         assert!(files_under(&dir.join("out")).is_empty());
     }
 }
+
+/// A steel block 4 x 4 x 2 mm pressed with N = 1000 N on a steel base,
+/// pushed sideways first 0.2 um (within the elastic slip before sliding,
+/// mu p / lambda = 0.3 x 62.5 MPa / 1e4 N/mm^3 = 1.9 um: it sticks), then
+/// 0.02 mm (ten times that: it slides). Coulomb's law (Johnson, *Contact
+/// Mechanics*, 1985, sec. 7.1): while stuck the tangential force stays
+/// below mu N = 300 N; sliding, it equals mu N within 2 %. Cost: one small
+/// ccx solve (~600 nodes, three static steps), a few seconds.
+#[test]
+fn pushed_block_slides_at_mu_times_the_normal_force() {
+    let mu = 0.3;
+    let case = bevelforge::fe::cases::block_on_base(4.0, 1000.0, &[2e-4, 0.02], mu, 1e6, 2);
+    let out = run_ccx(&case.deck.to_inp(), "friction", None).unwrap();
+    let d = dat::parse(&out.dat).unwrap();
+    let limit = mu * case.normal_force_n;
+    let at = |step: usize| {
+        dat::at_step_end(&d, "forces", "REF", step)
+            .unwrap()
+            .node(case.ref_node)
+            .unwrap()
+            .to_vec()
+    };
+    let (stuck, sliding) = (at(2), at(3));
+    eprintln!("friction: stuck {stuck:?}, sliding {sliding:?}, mu N {limit}");
+    assert!(
+        stuck[0].abs() > 0.0 && stuck[0].abs() < 0.9 * limit,
+        "{stuck:?}"
+    );
+    assert!((sliding[0].abs() / limit - 1.0).abs() < 0.02, "{sliding:?}");
+    // The normal reaction is the pressing force in both.
+    for f in [&stuck, &sliding] {
+        assert!(
+            (f[1].abs() / case.normal_force_n - 1.0).abs() < 0.01,
+            "{f:?}"
+        );
+    }
+}

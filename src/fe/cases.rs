@@ -7,8 +7,8 @@
 //! Units: mm, N, MPa.
 
 use super::inp::{
-    ConcentratedLoad, ContactLaw, ContactPair, Deck, Elastic, Fix, RigidBody, SolidSection, Step,
-    Target,
+    ConcentratedLoad, ContactLaw, ContactPair, Deck, Elastic, Fix, Procedure, RigidBody,
+    SolidSection, Step, Target,
 };
 use super::mesh::{graded, span, BlockSide, HexMesh};
 
@@ -165,10 +165,12 @@ pub fn cylinder_on_block(s: &CylinderSettings) -> CylinderOnBlock {
             SolidSection {
                 elastic: s.materials[1],
                 elements: block_elements,
+                density_t_per_mm3: None,
             },
             SolidSection {
                 elastic: s.materials[0],
                 elements: cyl_elements,
+                density_t_per_mm3: None,
             },
         ],
         contacts: vec![ContactPair {
@@ -195,6 +197,7 @@ pub fn cylinder_on_block(s: &CylinderSettings) -> CylinderOnBlock {
             node_fix(rot, 1, 3),
         ],
         printed_sets: vec!["REF".into()],
+        amplitudes: vec![],
         steps: vec![Step {
             // Half the load on the half model, slab 1 mm thick.
             loads: vec![ConcentratedLoad {
@@ -262,6 +265,7 @@ pub fn cantilever(length: f64, height: f64, width: f64, force: f64, n: [usize; 3
         sections: vec![SolidSection {
             elastic: STEEL,
             elements: 0..mesh.elements.len(),
+            density_t_per_mm3: None,
         }],
         mesh,
         contacts: vec![],
@@ -281,6 +285,7 @@ pub fn cantilever(length: f64, height: f64, width: f64, force: f64, n: [usize; 3
             },
         ],
         printed_sets: vec!["REF".into()],
+        amplitudes: vec![],
         steps: vec![Step {
             loads: vec![ConcentratedLoad {
                 node: tip_ref,
@@ -295,4 +300,165 @@ pub fn cantilever(length: f64, height: f64, width: f64, force: f64, n: [usize; 3
         deck,
         root_tension_nodes,
     }
+}
+
+/// The cantilever of [`cantilever`] with mass (`density_t_per_mm3`,
+/// t/mm^3 = N s^2/mm^4) and its tip load applied suddenly at time 0 in one
+/// *DYNAMIC step of `period_s` in fixed increments of `increment_s` (s),
+/// without physical or numerical damping (ALPHA = 0): the undamped step
+/// response, whose tip deflection swings between 0 and twice the static
+/// value at the first bending frequency.
+pub fn cantilever_suddenly_loaded(
+    length: f64,
+    height: f64,
+    width: f64,
+    force: f64,
+    n: [usize; 3],
+    density_t_per_mm3: f64,
+    increment_s: f64,
+    period_s: f64,
+) -> Cantilever {
+    let mut c = cantilever(length, height, width, force, n);
+    c.deck.title = "bevelforge: cantilever, undamped step response".into();
+    for s in &mut c.deck.sections {
+        s.density_t_per_mm3 = Some(density_t_per_mm3);
+    }
+    // *DYNAMIC applies a load at full value from the step's start unless an
+    // amplitude says otherwise (User's Manual 2.20, *DYNAMIC): a step load.
+    c.deck.steps[0].procedure = Procedure::Dynamic {
+        increment_s,
+        period_s,
+        direct: true,
+        alpha: 0.0,
+    };
+    c
+}
+
+/// The block-on-base model and where its results are.
+#[derive(Debug, Clone)]
+pub struct BlockOnBase {
+    /// The deck: step 1 presses, the next ones push sideways.
+    pub deck: Deck,
+    /// The pressing force, N.
+    pub normal_force_n: f64,
+    /// The block's reference node (0-based): its reaction in x is the
+    /// tangential force through the contact.
+    pub ref_node: usize,
+}
+
+/// A block `size` x `size` x `size`/2 (mm) pressed with `normal_force_n`
+/// (N) on a base 2.5 `size` wide and `size` deep whose bottom is held, then
+/// pushed sideways (x) by `push_mm` with its top face kept flat and level
+/// (a rigid body on it whose rotation is held). Penalty contact of slope
+/// `penalty` (N/mm^3) with Coulomb friction `mu` and stick slope `penalty /
+/// 100` ([`stick_slope`]). Step 1 presses, step k + 1 pushes the block to
+/// `pushes_mm[k]` (mm, from the start) under the same normal force.
+pub fn block_on_base(
+    size: f64,
+    normal_force_n: f64,
+    pushes_mm: &[f64],
+    mu: f64,
+    penalty: f64,
+    n: usize,
+) -> BlockOnBase {
+    let mut mesh = HexMesh::default();
+    let w = 1.25 * size;
+    let bx = span(&graded(2 * n, 1.0), -w, w);
+    let by = span(&graded(n, 1.0), -size, 0.0);
+    let base = mesh.add_block(&bx, &bx, &by, |x, z, y| [x, y, z]);
+    let base_elements = 0..mesh.elements.len();
+    let h = 0.5 * size;
+    let ux = span(&graded(n, 1.0), -0.5 * size, 0.5 * size);
+    // 1e-5 mm of initial overclosure (10 MPa at a 1e6 N/mm^3 penalty, ramped
+    // in over the first step) so the contact is closed from the start.
+    let uy = span(&graded(n.div_ceil(2), 1.0), -1e-5, h);
+    let block = mesh.add_block(&ux, &ux, &uy, |x, z, y| [x, y, z]);
+    let block_elements = base_elements.end..mesh.elements.len();
+    let ref_node = mesh.add_node([0.0, h, 0.0]);
+    let rot_node = mesh.add_node([0.0, h, 0.0]);
+    let node_fix = |n: usize, first: u8, last: u8, value: f64| Fix {
+        target: Target::Node(n),
+        first,
+        last,
+        value,
+    };
+    let press = ConcentratedLoad {
+        node: ref_node,
+        dof: 2,
+        value: -normal_force_n,
+    };
+    let deck = Deck {
+        title: "bevelforge: block pushed on a base, Coulomb friction".into(),
+        node_sets: vec![
+            ("BBOTTOM".into(), base.side_nodes(BlockSide::WMin)),
+            ("BTOP".into(), block.side_nodes(BlockSide::WMax)),
+            ("REF".into(), vec![ref_node, rot_node]),
+        ],
+        surfaces: vec![
+            ("UNDER".into(), block.side(BlockSide::WMin)),
+            ("BASE".into(), base.side(BlockSide::WMax)),
+        ],
+        mesh,
+        sections: vec![
+            SolidSection {
+                elastic: STEEL,
+                elements: base_elements,
+                density_t_per_mm3: None,
+            },
+            SolidSection {
+                elastic: STEEL,
+                elements: block_elements,
+                density_t_per_mm3: None,
+            },
+        ],
+        contacts: vec![ContactPair {
+            slave: "UNDER".into(),
+            master: "BASE".into(),
+            law: ContactLaw {
+                penalty_n_per_mm3: penalty,
+                friction: Some(mu),
+                stick_slope_n_per_mm3: stick_slope(penalty),
+            },
+        }],
+        rigid_bodies: vec![RigidBody {
+            nset: "BTOP".into(),
+            ref_node,
+            rot_node,
+        }],
+        fixes: vec![
+            Fix {
+                target: Target::Set("BBOTTOM".into()),
+                first: 1,
+                last: 3,
+                value: 0.0,
+            },
+            node_fix(ref_node, 3, 3, 0.0),
+            node_fix(rot_node, 1, 3, 0.0),
+        ],
+        printed_sets: vec!["REF".into()],
+        amplitudes: vec![],
+        steps: std::iter::once(0.0)
+            .chain(pushes_mm.iter().copied())
+            .map(|x| Step {
+                loads: vec![press.clone()],
+                fixes: vec![node_fix(ref_node, 1, 1, x)],
+                initial_increment: 0.25,
+                ..Step::default()
+            })
+            .collect(),
+    };
+    BlockOnBase {
+        deck,
+        normal_force_n,
+        ref_node,
+    }
+}
+
+/// Stick slope of the friction law from the penalty slope: 1/100 of it, as
+/// the CalculiX 2.20 User's Manual advises under *FRICTION ("should be
+/// chosen to be about 100 times smaller than the spring constant"), so the
+/// tangential springs do not stiffen the contact iterations while the
+/// elastic slip before sliding stays small (mu p / lambda).
+pub fn stick_slope(penalty_n_per_mm3: f64) -> f64 {
+    penalty_n_per_mm3 / 100.0
 }

@@ -95,6 +95,15 @@ pub fn at_step_end<'a>(
     })
 }
 
+/// Every block of `quantity` for `set`, in file (time) order: a dynamic
+/// step prints one per increment, at its total time.
+pub fn series<'a>(blocks: &'a [DatBlock], quantity: &str, set: &str) -> Vec<&'a DatBlock> {
+    blocks
+        .iter()
+        .filter(|b| b.quantity == quantity && b.set.eq_ignore_ascii_case(set))
+        .collect()
+}
+
 /// ccx's statistics of one contact pair (*CONTACT PRINT with CF, User's
 /// Manual 2.20 sec. 7.30): the sums of the contact forces it applies at
 /// the slave surface's integration points, not an integral of the nodal

@@ -26,6 +26,10 @@ pub struct SolidSection {
     pub elastic: Elastic,
     /// Elements it covers (0-based mesh indices).
     pub elements: std::ops::Range<usize>,
+    /// Mass density for a dynamic step (*DENSITY, sec. 7.39), in the
+    /// mm-N-s system's mass unit per mm^3: t/mm^3 = N s^2/mm^4 (steel
+    /// 7850 kg/m^3 = 7.85e-9); `None`: no mass (static steps only).
+    pub density_t_per_mm3: Option<f64>,
 }
 
 /// The contact law of one surface pair (User's Manual sec. 5.7.3 and
@@ -99,10 +103,52 @@ pub struct ConcentratedLoad {
     pub value: f64,
 }
 
-/// One static step (*STEP / *STATIC, User's Manual sec. 7.121): the loads
-/// and boundary values are those of this step only (OP=NEW).
+/// A time history of a load or boundary value (*AMPLITUDE, sec. 7.3):
+/// the value at time t is the step's value times the amplitude, linear
+/// between the points (TIME=TOTAL TIME: t from the start of the analysis).
+#[derive(Debug, Clone)]
+pub struct Amplitude {
+    /// Name (referred to by [`Step::load_amplitude`], [`Step::fix_amplitude`]).
+    pub name: String,
+    /// (time s, factor 1) pairs, time increasing.
+    pub points: Vec<(f64, f64)>,
+}
+
+/// What a step solves.
+#[derive(Debug, Clone, Copy, Default)]
+pub enum Procedure {
+    /// *STATIC (sec. 7.121): step time 1, loads ramped over it.
+    #[default]
+    Static,
+    /// *DYNAMIC (sec. 7.37): implicit direct integration of the equations of
+    /// motion by the alpha method (Hilber-Hughes-Taylor; Miranda et al.
+    /// 1989 as cited there), loads at full value from the step's start
+    /// unless an amplitude says otherwise. Needs densities.
+    Dynamic {
+        /// Time increment, s (the initial one; fixed with `direct`).
+        increment_s: f64,
+        /// Step period, s.
+        period_s: f64,
+        /// Keep the increment fixed (DIRECT): ccx stops if an increment
+        /// does not converge instead of cutting it back.
+        direct: bool,
+        /// ALPHA, -1/3 to 0: 0 adds no numerical damping (the trapezoidal
+        /// rule); ccx's default is -0.05.
+        alpha: f64,
+    },
+}
+
+/// One step (*STEP with *STATIC or *DYNAMIC, User's Manual sec. 7.121,
+/// 7.37): the loads and boundary values are those of this step only (OP=NEW).
 #[derive(Debug, Clone, Default)]
 pub struct Step {
+    /// Static (default) or dynamic.
+    pub procedure: Procedure,
+    /// Amplitude of this step's concentrated loads, if any.
+    pub load_amplitude: Option<String>,
+    /// Amplitude of this step's own boundary values, if any (the model's
+    /// fixes, zero, are listed with it; zero times any factor stays zero).
+    pub fix_amplitude: Option<String>,
     /// Concentrated loads.
     pub loads: Vec<ConcentratedLoad>,
     /// Uniform pressures on surfaces (*DSLOAD, P): surface name, MPa.
@@ -135,6 +181,8 @@ pub struct Deck {
     pub fixes: Vec<Fix>,
     /// Node sets whose displacements are printed to the .dat file each step.
     pub printed_sets: Vec<String>,
+    /// Amplitudes the steps refer to.
+    pub amplitudes: Vec<Amplitude>,
     /// The steps.
     pub steps: Vec<Step>,
 }
@@ -212,6 +260,17 @@ impl Deck {
                 sec.elastic.poisson,
                 k = i + 1
             );
+            if let Some(rho) = sec.density_t_per_mm3 {
+                // *DENSITY after the material's *ELASTIC (sec. 7.39);
+                // insert before the *SOLID SECTION line just written.
+                let at = s.rfind("*SOLID SECTION").expect("just written");
+                s.insert_str(at, &format!("*DENSITY\n{rho:e}\n"));
+            }
+        }
+        // *AMPLITUDE (sec. 7.3), total time.
+        for a in &self.amplitudes {
+            let _ = writeln!(s, "*AMPLITUDE,NAME={},TIME=TOTAL TIME", a.name);
+            list(&mut s, a.points.iter().map(|(t, v)| format!("{t:e},{v:e}")));
         }
         // *RIGID BODY (sec. 7.108).
         for rb in &self.rigid_bodies {
@@ -250,24 +309,66 @@ impl Deck {
             let _ = writeln!(s, "** step {}", k + 1);
             // INC: the increment budget of one step; contact usually needs
             // tens (sec. 7.121).
-            s.push_str("*STEP,INC=200\n*STATIC\n");
-            // initial increment, step time 1, minimum 1e-5, maximum 0.5 (a
-            // contact step needs a few increments to settle).
-            let _ = writeln!(
-                s,
-                "{:e},1.,1e-5,{:e}",
-                st.initial_increment.clamp(1e-4, 1.0),
-                st.initial_increment.clamp(1e-4, 1.0).max(0.5)
-            );
+            let frequency = match st.procedure {
+                Procedure::Static => {
+                    s.push_str("*STEP,INC=200\n*STATIC\n");
+                    // initial increment, step time 1, minimum 1e-5, maximum 0.5 (a
+                    // contact step needs a few increments to settle).
+                    let _ = writeln!(
+                        s,
+                        "{:e},1.,1e-5,{:e}",
+                        st.initial_increment.clamp(1e-4, 1.0),
+                        st.initial_increment.clamp(1e-4, 1.0).max(0.5)
+                    );
+                    // Only the converged end of the step (ccx always
+                    // writes a step's last increment).
+                    10000
+                }
+                Procedure::Dynamic {
+                    increment_s,
+                    period_s,
+                    direct,
+                    alpha,
+                } => {
+                    // INC: enough for the period at the increment plus
+                    // cut-backs.
+                    let inc = (4.0 * period_s / increment_s).ceil() as usize + 100;
+                    let _ = writeln!(
+                        s,
+                        "*STEP,INC={inc}\n*DYNAMIC{},ALPHA={alpha}",
+                        if direct { ",DIRECT" } else { "" }
+                    );
+                    // initial increment, period, minimum (1e-4 of the
+                    // increment), maximum = the increment: every increment
+                    // is an output time.
+                    let _ = writeln!(
+                        s,
+                        "{increment_s:e},{period_s:e},{:e},{increment_s:e}",
+                        1e-4 * increment_s
+                    );
+                    // Every increment written (the time history).
+                    1
+                }
+            };
             if !st.fixes.is_empty() {
-                s.push_str("*BOUNDARY,OP=NEW\n");
+                match &st.fix_amplitude {
+                    Some(a) => {
+                        let _ = writeln!(s, "*BOUNDARY,OP=NEW,AMPLITUDE={a}");
+                    }
+                    None => s.push_str("*BOUNDARY,OP=NEW\n"),
+                }
                 for f in self.fixes.iter().chain(&st.fixes) {
                     fix_line(&mut s, f);
                 }
             }
             // OP=NEW: a step's loads replace the previous step's.
             if !st.loads.is_empty() {
-                s.push_str("*CLOAD,OP=NEW\n");
+                match &st.load_amplitude {
+                    Some(a) => {
+                        let _ = writeln!(s, "*CLOAD,OP=NEW,AMPLITUDE={a}");
+                    }
+                    None => s.push_str("*CLOAD,OP=NEW\n"),
+                }
                 for l in &st.loads {
                     let _ = writeln!(s, "{},{},{:e}", l.node + 1, l.dof, l.value);
                 }
@@ -282,12 +383,15 @@ impl Deck {
             // stresses (CSTR: COPEN, CSLIP, CPRESS, CSHEAR) to .frd,
             // the printed sets' displacements and reaction forces to .dat
             // (sec. 7.86, 7.49, 7.29, 7.85, 7.28).
-            // FREQUENCY: only the converged end of the step (ccx always
-            // writes a step's last increment).
-            s.push_str(
-                "*NODE FILE,FREQUENCY=10000\nU\n*EL FILE,FREQUENCY=10000\nS\n\
-                 *CONTACT FILE,FREQUENCY=10000\nCSTR\n",
+            let _ = writeln!(
+                s,
+                "*NODE FILE,FREQUENCY={frequency}\nU\n*EL FILE,FREQUENCY={frequency}\nS"
             );
+            if !self.contacts.is_empty() {
+                let _ = writeln!(s, "*CONTACT FILE,FREQUENCY={frequency}\nCSTR");
+            }
+            // Printed every increment (ccx's default), which a dynamic
+            // step's history needs and a static step's reader skips.
             // Each contact pair's force and moment sums (CF, sec. 7.30).
             for c in &self.contacts {
                 let _ = writeln!(

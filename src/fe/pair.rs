@@ -262,10 +262,12 @@ pub fn pair_model(
             SolidSection {
                 elastic: s.materials[0],
                 elements: 0..eoff,
+                density_t_per_mm3: None,
             },
             SolidSection {
                 elastic: s.materials[1],
                 elements: eoff..eoff + gm.mesh.elements.len(),
+                density_t_per_mm3: None,
             },
         ],
         contacts: vec![ContactPair {
@@ -294,6 +296,7 @@ pub fn pair_model(
             fix(g_rot, 1, 3),
         ],
         printed_sets: vec!["REFS".into()],
+        amplitudes: vec![],
         steps: vec![Step {
             loads: vec![ConcentratedLoad {
                 node: p_rot,
