@@ -326,3 +326,64 @@ fn pushed_block_slides_at_mu_times_the_normal_force() {
         );
     }
 }
+
+/// The steel cantilever 50 x 5 x 2 mm (7.85e-9 t/mm^3), its 100 N tip load
+/// applied suddenly in an undamped *DYNAMIC step: a single degree of
+/// freedom under a step load swings between 0 and twice its static
+/// deflection (Clough & Penzien, *Dynamics of Structures*, 1993, sec.
+/// 4-2), here 2 x 0.9598 mm (the static value of the beam test above), and
+/// does so at the first bending frequency f1 = (1.875^2 / (2 pi)) sqrt(E I
+/// / (rho A L^4)) = 1671 Hz (Euler-Bernoulli; Clough & Penzien sec. 18-3).
+/// Peak deflection and the time between the first two peaks within 5 %.
+/// Checks the *DYNAMIC deck and the reading of every increment of the
+/// .dat. Cost: 68 increments (3 Newton iterations each: the tip's rigid
+/// body) of a 200-node model, a few seconds.
+#[test]
+fn suddenly_loaded_cantilever_swings_to_twice_static_at_f1() {
+    let (l, h, w, force, rho): (f64, f64, f64, f64, f64) = (50.0, 5.0, 2.0, 100.0, 7.85e-9);
+    let (e, i, a) = (STEEL.young_mpa, w * h.powi(3) / 12.0, w * h);
+    let f1 =
+        1.875f64.powi(2) / (2.0 * std::f64::consts::PI) * (e * i / (rho * a * l.powi(4))).sqrt();
+    let period = 1.0 / f1;
+    let case = bevelforge::fe::cases::cantilever_suddenly_loaded(
+        l,
+        h,
+        w,
+        force,
+        [10, 2, 1],
+        rho,
+        period / 40.0,
+        1.7 * period,
+    );
+    let out = run_ccx(&case.deck.to_inp(), "cantilever-dyn", None).unwrap();
+    let d = dat::parse(&out.dat).unwrap();
+    let hist: Vec<(f64, f64)> = dat::series(&d, "displacements", "REF")
+        .iter()
+        .map(|b| (b.time, -b.rows[0].1[1]))
+        .collect();
+    assert!(hist.len() > 60, "{}", hist.len());
+    let g = e / (2.0 * (1.0 + STEEL.poisson));
+    let stat = force * l.powi(3) / (3.0 * e * i) + force * l / (5.0 / 6.0 * g * a);
+    // Peaks: local maxima, refined by the parabola through the three points.
+    let mut peaks = Vec::new();
+    for k in 1..hist.len() - 1 {
+        let (a0, a1, a2) = (hist[k - 1], hist[k], hist[k + 1]);
+        if a1.1 > a0.1 && a1.1 >= a2.1 {
+            let dt = a1.0 - a0.0;
+            let den = a0.1 - 2.0 * a1.1 + a2.1;
+            let s = 0.5 * (a0.1 - a2.1) / den;
+            peaks.push((a1.0 + s * dt, a1.1 - 0.25 * (a0.1 - a2.1) * s));
+        }
+    }
+    eprintln!("f1 {f1:.1} Hz, static {stat:.4} mm, peaks {peaks:?}");
+    // Higher modes ripple on the first; the two largest peaks are the first mode's.
+    peaks.sort_by(|a, b| b.1.partial_cmp(&a.1).unwrap());
+    let (p1, p2) = (peaks[0], peaks[1]);
+    assert!(
+        (p1.1 / (2.0 * stat) - 1.0).abs() < 0.05,
+        "{p1:?} vs {}",
+        2.0 * stat
+    );
+    let t = (p1.0 - p2.0).abs();
+    assert!((t / period - 1.0).abs() < 0.05, "{t} vs {period}");
+}

@@ -7,8 +7,8 @@
 //! Units: mm, N, MPa.
 
 use super::inp::{
-    ConcentratedLoad, ContactLaw, ContactPair, Deck, Elastic, Fix, Procedure, RigidBody,
-    SolidSection, Step, Target,
+    stick_slope, ConcentratedLoad, ContactLaw, ContactPair, Deck, Elastic, Fix, Procedure,
+    RigidBody, SolidSection, Step, Target,
 };
 use super::mesh::{graded, span, BlockSide, HexMesh};
 
@@ -351,7 +351,7 @@ pub struct BlockOnBase {
 /// pushed sideways (x) by `push_mm` with its top face kept flat and level
 /// (a rigid body on it whose rotation is held). Penalty contact of slope
 /// `penalty` (N/mm^3) with Coulomb friction `mu` and stick slope `penalty /
-/// 100` ([`stick_slope`]). Step 1 presses, step k + 1 pushes the block to
+/// 100` ([`super::inp::stick_slope`]). Step 1 presses, step k + 1 pushes the block to
 /// `pushes_mm[k]` (mm, from the start) under the same normal force.
 pub fn block_on_base(
     size: f64,
@@ -452,13 +452,4 @@ pub fn block_on_base(
         normal_force_n,
         ref_node,
     }
-}
-
-/// Stick slope of the friction law from the penalty slope: 1/100 of it, as
-/// the CalculiX 2.20 User's Manual advises under *FRICTION ("should be
-/// chosen to be about 100 times smaller than the spring constant"), so the
-/// tangential springs do not stiffen the contact iterations while the
-/// elastic slip before sliding stays small (mu p / lambda).
-pub fn stick_slope(penalty_n_per_mm3: f64) -> f64 {
-    penalty_n_per_mm3 / 100.0
 }

@@ -44,6 +44,16 @@ pub struct ContactLaw {
     pub stick_slope_n_per_mm3: f64,
 }
 
+/// Stick slope of the friction law from the penalty slope, N/mm^3: 1/100
+/// of it, as the CalculiX 2.20 User's Manual advises under *FRICTION (the
+/// stick slope "should be chosen to be about 100 times smaller than the
+/// spring constant"), so the tangential springs do not stiffen the contact
+/// iterations while the elastic slip before sliding, mu p / lambda, stays
+/// small.
+pub fn stick_slope(penalty_n_per_mm3: f64) -> f64 {
+    penalty_n_per_mm3 / 100.0
+}
+
 /// A surface-to-surface contact pair.
 #[derive(Debug, Clone)]
 pub struct ContactPair {
@@ -340,10 +350,11 @@ impl Deck {
                     );
                     // initial increment, period, minimum (1e-4 of the
                     // increment), maximum = the increment: every increment
-                    // is an output time.
+                    // is an output time. Ten digits: ccx reads a number
+                    // field of at most 20 characters.
                     let _ = writeln!(
                         s,
-                        "{increment_s:e},{period_s:e},{:e},{increment_s:e}",
+                        "{increment_s:.9e},{period_s:.9e},{:.9e},{increment_s:.9e}",
                         1e-4 * increment_s
                     );
                     // Every increment written (the time history).

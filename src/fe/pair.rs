@@ -238,7 +238,10 @@ pub fn pair_model(
     let law = ContactLaw {
         penalty_n_per_mm3: penalty(s.e_star_mpa, s.hertz_half_width_mm),
         friction: s.friction,
-        stick_slope_n_per_mm3: penalty(s.e_star_mpa, s.hertz_half_width_mm),
+        stick_slope_n_per_mm3: super::inp::stick_slope(penalty(
+            s.e_star_mpa,
+            s.hertz_half_width_mm,
+        )),
     };
     let deck = Deck {
         title: format!("bevelforge fe: pinion roll {:.6} rad", phi1),
