@@ -198,6 +198,7 @@ pub fn cylinder_on_block(s: &CylinderSettings) -> CylinderOnBlock {
         ],
         printed_sets: vec!["REF".into()],
         amplitudes: vec![],
+        equations: vec![],
         steps: vec![Step {
             // Half the load on the half model, slab 1 mm thick.
             loads: vec![ConcentratedLoad {
@@ -286,6 +287,7 @@ pub fn cantilever(length: f64, height: f64, width: f64, force: f64, n: [usize; 3
         ],
         printed_sets: vec!["REF".into()],
         amplitudes: vec![],
+        equations: vec![],
         steps: vec![Step {
             loads: vec![ConcentratedLoad {
                 node: tip_ref,
@@ -437,6 +439,7 @@ pub fn block_on_base(
         ],
         printed_sets: vec!["REF".into()],
         amplitudes: vec![],
+        equations: vec![],
         steps: std::iter::once(0.0)
             .chain(pushes_mm.iter().copied())
             .map(|x| Step {

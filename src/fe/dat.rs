@@ -124,13 +124,20 @@ pub struct ContactTotals {
 /// the six numbers after `total surface force ...` and the three after
 /// `area, normal force ...`.
 pub fn contact_totals(text: &str) -> Option<ContactTotals> {
+    contact_totals_series(text).pop().map(|(_, c)| c)
+}
+
+/// Every `statistics for slave set ... and time T` block of the .dat text
+/// with its total time T (a dynamic step prints one per increment).
+pub fn contact_totals_series(text: &str) -> Vec<(f64, ContactTotals)> {
     let numbers = |l: &str| -> Option<Vec<f64>> {
         l.split_whitespace()
             .map(|v| v.parse::<f64>().ok())
             .collect()
     };
-    let mut last = None;
+    let mut out = Vec::new();
     let mut fm: Option<Vec<f64>> = None;
+    let mut time = f64::NAN;
     let mut want = "";
     for line in text.lines() {
         let t = line.trim();
@@ -140,6 +147,10 @@ pub fn contact_totals(text: &str) -> Option<ContactTotals> {
         if t.starts_with("statistics for slave set") {
             fm = None;
             want = "";
+            time = t
+                .rsplit_once("time")
+                .and_then(|(_, v)| v.trim().parse::<f64>().ok())
+                .unwrap_or(f64::NAN);
         } else if t.starts_with("total surface force") {
             want = "force";
         } else if t.starts_with("area,") {
@@ -149,12 +160,15 @@ pub fn contact_totals(text: &str) -> Option<ContactTotals> {
                 ("force", 6) => fm = Some(v),
                 ("area", 3) => {
                     if let Some(f) = &fm {
-                        last = Some(ContactTotals {
-                            force: [f[0], f[1], f[2]],
-                            moment: [f[3], f[4], f[5]],
-                            area_mm2: v[0],
-                            normal_force_n: v[1],
-                        });
+                        out.push((
+                            time,
+                            ContactTotals {
+                                force: [f[0], f[1], f[2]],
+                                moment: [f[3], f[4], f[5]],
+                                area_mm2: v[0],
+                                normal_force_n: v[1],
+                            },
+                        ));
                     }
                 }
                 _ => {}
@@ -164,7 +178,7 @@ pub fn contact_totals(text: &str) -> Option<ContactTotals> {
             want = "";
         }
     }
-    last
+    out
 }
 
 #[cfg(test)]
@@ -202,6 +216,7 @@ mod tests {
         assert_eq!(c.moment[2], -4.999996e4);
         assert_eq!((c.area_mm2, c.normal_force_n), (3.421231, -2.092099e3));
         assert_eq!(parse(text).unwrap()[0].rows.len(), 1);
+        assert_eq!(contact_totals_series(text)[0].0, 1.0);
         assert!(contact_totals(SNIPPET).is_none());
     }
 

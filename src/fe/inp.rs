@@ -193,6 +193,9 @@ pub struct Deck {
     pub printed_sets: Vec<String>,
     /// Amplitudes the steps refer to.
     pub amplitudes: Vec<Amplitude>,
+    /// Linear constraints sum c_i u(node_i, dof_i) = 0 (*EQUATION, sec.
+    /// 7.47; node 0-based, dof 1..3), the first term's dof the one eliminated.
+    pub equations: Vec<Vec<(usize, u8, f64)>>,
     /// The steps.
     pub steps: Vec<Step>,
 }
@@ -308,6 +311,17 @@ impl Deck {
                 c.slave,
                 c.master
             );
+        }
+        for eq in &self.equations {
+            let _ = writeln!(s, "*EQUATION\n{}", eq.len());
+            // At most four terms (12 entries) a line.
+            for chunk in eq.chunks(4) {
+                let items: Vec<String> = chunk
+                    .iter()
+                    .map(|(n, d, c)| format!("{},{d},{c:.12e}", n + 1))
+                    .collect();
+                let _ = writeln!(s, "{}", items.join(","));
+            }
         }
         if !self.fixes.is_empty() {
             s.push_str("*BOUNDARY\n");

@@ -11,6 +11,7 @@
 
 pub mod cases;
 pub mod dat;
+pub mod dynamic;
 pub mod frd;
 pub mod gear;
 pub mod inp;

@@ -300,6 +300,7 @@ pub fn pair_model(
         ],
         printed_sets: vec!["REFS".into()],
         amplitudes: vec![],
+        equations: vec![],
         steps: vec![Step {
             loads: vec![ConcentratedLoad {
                 node: p_rot,

@@ -100,6 +100,7 @@ impl Draft {
             },
             stated: StatedValues::default(),
             simulation: super::simulation::SimulationSpec::placeholder(),
+            fe: super::types::FeSpec::defaults(),
             load: LoadSpec::defaults(),
             pinion_material: MaterialSpec::defaults(),
             gear_material: MaterialSpec::defaults(),

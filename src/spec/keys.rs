@@ -655,6 +655,8 @@ pub(crate) static KEYS: &[Key] = &[
         Real { unit: Unit::MmPerS, range: Range::Above(0.0), default: Some(1000.0), slot: |d| &mut d.spec.simulation.friction_transition_velocity }),
     key("simulation.measure_from", "multibody: start of the window of the summary's means; none: when the drive expressions that act settle (input_speed and load_torque, or those of the chosen drives; else half the run)",
         MaybeReal { unit: Unit::Seconds, range: Range::AtLeast(0.0), slot: |d| &mut d.spec.simulation.measure_from }),
+    key("fe.friction", "Coulomb friction coefficient of the flank contact in `bevelforge fe` (CalculiX *FRICTION, stick slope 1/100 of the penalty slope); 0: frictionless; --friction overrides it",
+        Real { unit: Factor, range: Between(0.0, 0.5), default: Some(0.0), slot: |d| &mut d.spec.fe.friction }),
 ];
 
 #[cfg(test)]

@@ -54,9 +54,9 @@ pub use simulation::{
     LoadKind, MeshStiffness, SimulationSpec, FE_STIFFNESS_COLUMNS,
 };
 pub use types::{
-    BearingMounting, BlankSpec, ContactPattern, EndFaces, FileFormats, Keyway, LoadSpec, LoadUnits,
-    MaterialId, MaterialSpec, Orientation, OutputSpec, PairParams, PairSpec, ProfileKind,
-    StatedValues, ToothSystem,
+    BearingMounting, BlankSpec, ContactPattern, EndFaces, FeSpec, FileFormats, Keyway, LoadSpec,
+    LoadUnits, MaterialId, MaterialSpec, Orientation, OutputSpec, PairParams, PairSpec,
+    ProfileKind, StatedValues, ToothSystem,
 };
 
 /// Reads a TOML parameter file.

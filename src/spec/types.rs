@@ -32,6 +32,29 @@ pub struct PairSpec {
     /// mm); left out of the JSON when untouched, so specs hash as before.
     #[serde(skip_serializing_if = "super::simulation::SimulationSpec::is_default")]
     pub simulation: super::simulation::SimulationSpec,
+    /// The `[fe]` section of `bevelforge fe` (unitless); left out of the
+    /// JSON when untouched, so specs hash as before.
+    #[serde(skip_serializing_if = "FeSpec::is_default")]
+    pub fe: FeSpec,
+}
+
+/// Settings of the finite-element contact analysis (`[fe]`).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct FeSpec {
+    /// Coulomb friction coefficient of the flank contact, 1 (0: frictionless).
+    pub friction: f64,
+}
+
+impl FeSpec {
+    /// The values a file without `[fe]` gets (the key table's defaults).
+    pub fn defaults() -> FeSpec {
+        FeSpec { friction: 0.0 }
+    }
+
+    /// True when nothing differs from [`FeSpec::defaults`].
+    pub fn is_default(&self) -> bool {
+        *self == FeSpec::defaults()
+    }
 }
 
 /// The tooth-level parameters of the pair.
