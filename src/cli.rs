@@ -141,6 +141,18 @@ pub struct FeArgs {
     /// Also keep each position's .inp and ccx's .frd and .dat.
     #[arg(long)]
     pub keep: bool,
+    /// Coulomb friction coefficient of the contact, 0 to 0.5 (overrides
+    /// the file's fe.friction).
+    #[arg(long, value_name = "MU")]
+    pub friction: Option<f64>,
+    /// Transient run: the static step at the first position, then one
+    /// *DYNAMIC step over the positions at load.speed_pinion (README, FE).
+    #[arg(long)]
+    pub dynamic: bool,
+    /// Increments of the transient at full speed (default: --positions,
+    /// one mesh cycle).
+    #[arg(long, value_name = "N")]
+    pub dynamic_increments: Option<usize>,
     /// Mounting errors.
     #[command(flatten)]
     pub mounting: MountingArgs,
@@ -554,6 +566,9 @@ pub fn run(cli: Cli) -> Result<String, Error> {
                 level: jobs::fe::parse_level(&a.mesh)?,
                 mounting: a.mounting.mounting(0.0),
                 keep: a.keep,
+                friction: a.friction,
+                dynamic: a.dynamic,
+                dynamic_increments: a.dynamic_increments,
             };
             jobs::fe::fe_job(&spec, trust(a.trust), &req, &a.out)
         }

@@ -387,3 +387,42 @@ fn suddenly_loaded_cantilever_swings_to_twice_static_at_f1() {
     let t = (p1.0 - p2.0).abs();
     assert!((t / period - 1.0).abs() < 0.05, "{t} vs {period}");
 }
+
+/// `fe.friction` and `--friction` outside 0 to 0.5, and a transient past
+/// the work budget, are refused before any computation: exit 2 naming the
+/// key or option, the value and what is allowed, nothing written. Cost:
+/// under a second.
+#[test]
+fn friction_and_dynamic_options_are_checked_first() {
+    let dir = common::scratch("fe-tests", "options");
+    gleason_50nm(&dir);
+    let text = std::fs::read_to_string(dir.join("g.toml")).unwrap();
+    std::fs::write(dir.join("f.toml"), format!("{text}\n[fe]\nfriction = 0.7\n")).unwrap();
+    for (args, says) in [
+        (vec!["fe", "f.toml"], vec!["fe.friction", "0.7", "0 to 0.5"]),
+        (
+            vec!["fe", "g.toml", "--friction", "-0.1"],
+            vec!["--friction", "-0.1", "0 to 0.5"],
+        ),
+        (
+            vec![
+                "fe", "g.toml", "--dynamic", "--mesh", "fine", "--teeth", "5", "--positions", "24",
+            ],
+            vec!["--dynamic", "24 increments", "at most 400000 elements"],
+        ),
+        (
+            vec!["fe", "g.toml", "--dynamic-increments", "3"],
+            vec!["--dynamic-increments", "only with --dynamic"],
+        ),
+    ] {
+        let mut a = args.clone();
+        a.extend(["--out", "out"]);
+        let out = bevelforge(&a, &dir);
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(2), "{args:?}: {err}");
+        for s in says {
+            assert!(err.contains(s), "{args:?}: `{s}` not in {err}");
+        }
+        assert!(files_under(&dir.join("out")).is_empty());
+    }
+}

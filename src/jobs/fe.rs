@@ -36,7 +36,21 @@ pub struct FeRequest {
     pub mounting: Mounting,
     /// Keep the .inp and the ccx output.
     pub keep: bool,
+    /// Coulomb friction from `--friction`, overriding the file's
+    /// `fe.friction`, 1; `None`: the file's.
+    pub friction: Option<f64>,
+    /// Also run the transient (`--dynamic`): the static step at the first
+    /// position only, then one *DYNAMIC step over the positions.
+    pub dynamic: bool,
+    /// Increments of the transient at full speed (`--dynamic-increments`);
+    /// `None`: the positions (one mesh cycle).
+    pub dynamic_increments: Option<usize>,
 }
+
+/// Increments of the transient's smooth start (speed and load from 0 to
+/// full), each one roll-position interval long.
+pub const RAMP_INCREMENTS: usize = 2;
+
 
 fn bad(key: &str, value: String, allowed: &str) -> Error {
     Error::Spec(SpecError::OutOfRange {
@@ -69,7 +83,46 @@ fn validate(r: &FeRequest) -> Result<(), Error> {
         return Err(bad("--teeth", r.teeth.to_string(), "1 to 7"));
     }
     r.mounting.check_errors()?;
-    let work = r.positions * 2 * r.teeth * r.level.elements_per_tooth();
+    if let Some(mu) = r.friction {
+        if !(0.0..=0.5).contains(&mu) {
+            return Err(bad("--friction", mu.to_string(), "0 to 0.5"));
+        }
+    }
+    if let Some(n) = r.dynamic_increments {
+        if !r.dynamic {
+            return Err(bad(
+                "--dynamic-increments",
+                n.to_string(),
+                "only with --dynamic",
+            ));
+        }
+        if !(1..=240).contains(&n) {
+            return Err(bad("--dynamic-increments", n.to_string(), "1 to 240"));
+        }
+    }
+    let per_solve = 2 * r.teeth * r.level.elements_per_tooth();
+    if r.dynamic {
+        // A transient increment costs about what a static position does
+        // (one contact solve of the same model), so the same budget holds
+        // for increments x elements, the static first position included.
+        let incs = RAMP_INCREMENTS + r.dynamic_increments.unwrap_or(r.positions);
+        let work = (incs + 1) * per_solve;
+        if work > ELEMENT_BUDGET {
+            return Err(bad(
+                "--dynamic",
+                format!(
+                    "({RAMP_INCREMENTS} start + {} increments + 1 static solve) x 2 x {} teeth x {} elements ({} mesh) = {work} elements",
+                    incs - RAMP_INCREMENTS,
+                    r.teeth,
+                    r.level.elements_per_tooth(),
+                    r.level.name()
+                ),
+                &format!("at most {ELEMENT_BUDGET} elements solved in one run"),
+            ));
+        }
+        return Ok(());
+    }
+    let work = r.positions * per_solve;
     if work > ELEMENT_BUDGET {
         return Err(bad(
             "--positions x --teeth x --mesh",
@@ -122,6 +175,11 @@ pub struct FeReport {
     pub torque_pinion_nmm: f64,
     /// Penalty slope used, N/mm^3.
     pub penalty_n_per_mm3: f64,
+    /// Coulomb friction coefficient of the contact, 1 (0: frictionless).
+    pub friction: f64,
+    /// Stick slope of the friction law, N/mm^3 (penalty / 100; unused
+    /// without friction).
+    pub stick_slope_n_per_mm3: f64,
     /// Largest contact pressure over the positions, MPa.
     pub peak_contact_pressure_mpa: f64,
     /// Largest root tensile stress over the positions and members, MPa.
@@ -134,6 +192,33 @@ pub struct FeReport {
     pub positions: Vec<FePositionResult>,
     /// The analytic methods.
     pub analytic: Analytic,
+    /// The transient run, with `--dynamic`.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub dynamic: Option<DynamicReport>,
+}
+
+/// The transient run (fe.json `dynamic`; the rows also in dynamic.csv).
+#[derive(Debug, Clone, Serialize)]
+pub struct DynamicReport {
+    /// Pinion speed at full speed, rpm.
+    pub speed_pinion_rpm: f64,
+    /// Output (and maximum) time increment, s: one roll-position interval.
+    pub increment_s: f64,
+    /// Length of the smooth start, s.
+    pub ramp_s: f64,
+    /// The step's period, s.
+    pub period_s: f64,
+    /// Mass densities of the pinion and the gear, t/mm^3 (= N s^2/mm^4).
+    pub density_t_per_mm3: [f64; 2],
+    /// Load torque on the gear, N*mm (T1 z2/z1).
+    pub gear_load_torque_nmm: f64,
+    /// Mean of the contact moment on the gear about its axis over the
+    /// samples at full speed, N*mm.
+    pub mean_gear_contact_moment_nmm: f64,
+    /// Largest contact pressure over the run, MPa.
+    pub peak_contact_pressure_mpa: f64,
+    /// Every output time.
+    pub samples: Vec<crate::fe::dynamic::DynamicSample>,
 }
 
 /// Runs the FE analysis of `spec` and writes `OUT/NAME/fe/`.
@@ -150,6 +235,7 @@ pub fn fe_job(spec: &PairSpec, trust: Trust, req: &FeRequest, out: &Path) -> Res
         mats[1].elastic_modulus_mpa,
         mats[1].poisson_ratio,
     );
+    let mu = req.friction.unwrap_or(spec.fe.friction);
     let t1 = rating.load.torque_pinion_nm * 1000.0;
     let t2 = rating.load.torque_gear_nm * 1000.0;
     let (p, g) = (&design.pinion, &design.gear);
@@ -173,12 +259,16 @@ pub fn fe_job(spec: &PairSpec, trust: Trust, req: &FeRequest, out: &Path) -> Res
         e_star_mpa: e_star,
         hertz_half_width_mm: hz.half_width_mm,
         mounting: req.mounting,
-        friction: None,
+        friction: (mu > 0.0).then_some(mu),
     };
     let pitch = models[0].tooth.pitch();
-    let rolls: Vec<f64> = (0..req.positions)
+    let mut rolls: Vec<f64> = (0..req.positions)
         .map(|i| i as f64 * pitch / req.positions as f64)
         .collect();
+    if req.dynamic {
+        // The static step only at the start: the transient covers the rest.
+        rolls.truncate(1);
+    }
     // LTCA at the same positions, for the comparison.
     let lt_opts = crate::ltca::Options {
         positions: req.positions,
@@ -212,6 +302,58 @@ pub fn fe_job(spec: &PairSpec, trust: Trust, req: &FeRequest, out: &Path) -> Res
         }
     }
     let (model0, frd0) = first.expect("at least one position");
+    let dynamic = if req.dynamic {
+        let incs = req.dynamic_increments.unwrap_or(req.positions);
+        let omega = rating.load.speed_pinion_rpm * std::f64::consts::PI / 30.0;
+        let ds = crate::fe::dynamic::DynamicSettings {
+            speed_pinion_rad_s: omega,
+            increment_s: pitch / req.positions as f64 / omega,
+            ramp_increments: RAMP_INCREMENTS,
+            run_increments: incs,
+            // kg/m^3 to the mm-N-s system's t/mm^3 (= N s^2/mm^4): 1e-12;
+            // steel's 7850 kg/m^3 is 7.85e-9.
+            densities: [0, 1].map(|i| mats[i].density_kg_m3 * 1e-12),
+            gear_torque_nmm: t1 * g.teeth as f64 / p.teeth as f64,
+            ratio: g.teeth as f64 / p.teeth as f64,
+        };
+        let deck = crate::fe::dynamic::dynamic_deck(&model0, &ds);
+        let inp = deck.to_inp();
+        let out_ccx = run_ccx(&inp, "dynamic", None).map_err(Error::Fe)?;
+        let f = frd::parse(&out_ccx.frd).map_err(Error::Fe)?;
+        let d = dat::parse(&out_ccx.dat).map_err(Error::Fe)?;
+        let samples = crate::fe::dynamic::read_dynamic(&model0, &ds, &f, &d, &out_ccx.dat)
+            .map_err(Error::Fe)?;
+        if req.keep {
+            files.push(("ccx-dynamic.inp".into(), inp.into_bytes()));
+            files.push(("ccx-dynamic.frd".into(), out_ccx.frd.into_bytes()));
+            files.push(("ccx-dynamic.dat".into(), out_ccx.dat.into_bytes()));
+        }
+        files.push((
+            "dynamic.csv".into(),
+            crate::fe::dynamic::dynamic_csv(&samples).into_bytes(),
+        ));
+        let full: Vec<f64> = samples
+            .iter()
+            .filter(|x| x.time_s > ds.ramp_s() * (1.0 + 1e-9))
+            .map(|x| x.gear_contact_moment_nmm)
+            .collect();
+        Some(DynamicReport {
+            speed_pinion_rpm: rating.load.speed_pinion_rpm,
+            increment_s: ds.increment_s,
+            ramp_s: ds.ramp_s(),
+            period_s: ds.period_s(),
+            density_t_per_mm3: ds.densities,
+            gear_load_torque_nmm: ds.gear_torque_nmm,
+            mean_gear_contact_moment_nmm: full.iter().sum::<f64>() / full.len().max(1) as f64,
+            peak_contact_pressure_mpa: samples
+                .iter()
+                .map(|x| x.peak_pressure_mpa)
+                .fold(0.0, f64::max),
+            samples,
+        })
+    } else {
+        None
+    };
     let n = results.len() as f64;
     let k_mean = results
         .iter()
@@ -231,6 +373,11 @@ pub fn fe_job(spec: &PairSpec, trust: Trust, req: &FeRequest, out: &Path) -> Res
         teeth: req.teeth,
         torque_pinion_nmm: t1,
         penalty_n_per_mm3: crate::fe::pair::penalty(e_star, hz.half_width_mm),
+        friction: mu,
+        stick_slope_n_per_mm3: crate::fe::inp::stick_slope(crate::fe::pair::penalty(
+            e_star,
+            hz.half_width_mm,
+        )),
         peak_contact_pressure_mpa: results
             .iter()
             .map(|r| r.peak_contact_pressure_mpa)
@@ -256,6 +403,7 @@ pub fn fe_job(spec: &PairSpec, trust: Trust, req: &FeRequest, out: &Path) -> Res
                 design.pressure_angle,
             ),
         },
+        dynamic,
     };
     let json = serde_json::to_string_pretty(&rep).expect("serializable") + "\n";
     files.push(("fe.json".into(), json.into_bytes()));
@@ -420,13 +568,21 @@ pub fn report_md(r: &FeReport) -> String {
     let _ = writeln!(s, "# FE contact analysis: {}\n", r.name);
     let _ = writeln!(
         s,
-        "CalculiX, {} mesh ({} elements C3D20R, {} nodes per position), {} teeth per member, pinion torque {:.1} N*m, penalty {:.3e} N/mm^3.\n",
+        "CalculiX, {} mesh ({} elements C3D20R, {} nodes per position), {} teeth per member, pinion torque {:.1} N*m, penalty {:.3e} N/mm^3, {}.\n",
         r.mesh.name(),
         r.elements,
         r.nodes,
         r.teeth,
         r.torque_pinion_nmm / 1000.0,
-        r.penalty_n_per_mm3
+        r.penalty_n_per_mm3,
+        if r.friction > 0.0 {
+            format!(
+                "Coulomb friction mu = {} (stick slope {:.3e} N/mm^3)",
+                r.friction, r.stick_slope_n_per_mm3
+            )
+        } else {
+            "frictionless (mu = 0)".to_string()
+        }
     );
     s.push_str("| quantity | FE | LTCA | Hertz p0 | ISO 10300 |\n|---|---|---|---|---|\n");
     let lt_peak = a.ltca_peak_mpa.iter().copied().fold(0.0, f64::max);
@@ -477,6 +633,42 @@ pub fn report_md(r: &FeReport) -> String {
          narrower than the spacing of the nodes that carry its overclosure).\n",
     );
     s.push_str(&averaged_md(a.hertz_p0_mpa, a.hertz_half_width_mm));
+    if let Some(d) = &r.dynamic {
+        s.push_str(&dynamic_md(d));
+    }
+    s
+}
+
+/// The transient run's section of report.md.
+pub fn dynamic_md(d: &DynamicReport) -> String {
+    let mut s = String::from("\n## Transient run (*DYNAMIC)\n\n");
+    let _ = writeln!(
+        s,
+        "Pinion at {:.1} rpm after a smooth start of {:.3e} s, increment {:.3e} s, period {:.3e} s; densities {:.3e} / {:.3e} t/mm^3; gear load {:.2} N*m. Mean contact moment on the gear at full speed {:.2} N*m; peak contact pressure {:.1} MPa.\n",
+        d.speed_pinion_rpm,
+        d.ramp_s,
+        d.increment_s,
+        d.period_s,
+        d.density_t_per_mm3[0],
+        d.density_t_per_mm3[1],
+        d.gear_load_torque_nmm / 1000.0,
+        d.mean_gear_contact_moment_nmm / 1000.0,
+        d.peak_contact_pressure_mpa
+    );
+    s.push_str("| time, s | pinion roll, deg | peak pressure, MPa | loaded TE, urad | gear contact moment / load, N*m | pinion torque, N*m |\n|---|---|---|---|---|---|\n");
+    for x in &d.samples {
+        let _ = writeln!(
+            s,
+            "| {:.4e} | {:.3} | {:.1} | {:.2} | {:.2} / {:.2} | {:.2} |",
+            x.time_s,
+            x.pinion_roll_deg,
+            x.peak_pressure_mpa,
+            x.loaded_te_urad,
+            x.gear_contact_moment_nmm / 1000.0,
+            x.gear_load_nmm / 1000.0,
+            x.pinion_torque_nmm / 1000.0
+        );
+    }
     s
 }
 
