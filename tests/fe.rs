@@ -345,12 +345,8 @@ fn suddenly_loaded_cantilever_swings_to_twice_static_at_f1() {
     let f1 =
         1.875f64.powi(2) / (2.0 * std::f64::consts::PI) * (e * i / (rho * a * l.powi(4))).sqrt();
     let period = 1.0 / f1;
-    let case = bevelforge::fe::cases::cantilever_suddenly_loaded(
-        l,
-        h,
-        w,
-        force,
-        [10, 2, 1],
+    let case = bevelforge::fe::cases::suddenly_loaded(
+        cantilever(l, h, w, force, [10, 2, 1]),
         rho,
         period / 40.0,
         1.7 * period,
@@ -397,7 +393,11 @@ fn friction_and_dynamic_options_are_checked_first() {
     let dir = common::scratch("fe-tests", "options");
     gleason_50nm(&dir);
     let text = std::fs::read_to_string(dir.join("g.toml")).unwrap();
-    std::fs::write(dir.join("f.toml"), format!("{text}\n[fe]\nfriction = 0.7\n")).unwrap();
+    std::fs::write(
+        dir.join("f.toml"),
+        format!("{text}\n[fe]\nfriction = 0.7\n"),
+    )
+    .unwrap();
     for (args, says) in [
         (vec!["fe", "f.toml"], vec!["fe.friction", "0.7", "0 to 0.5"]),
         (
@@ -406,7 +406,15 @@ fn friction_and_dynamic_options_are_checked_first() {
         ),
         (
             vec![
-                "fe", "g.toml", "--dynamic", "--mesh", "fine", "--teeth", "5", "--positions", "24",
+                "fe",
+                "g.toml",
+                "--dynamic",
+                "--mesh",
+                "fine",
+                "--teeth",
+                "5",
+                "--positions",
+                "24",
             ],
             vec!["--dynamic", "24 increments", "at most 400000 elements"],
         ),
@@ -425,4 +433,72 @@ fn friction_and_dynamic_options_are_checked_first() {
         }
         assert!(files_under(&dir.join("out")).is_empty());
     }
+}
+
+/// The transient run of the Gleason 20:40 pair at 50 N*m and 1000 rpm,
+/// coarse mesh, with 8 roll positions a mesh cycle (increment = (18 deg /
+/// 8) / 6000 deg/s = 0.375 ms): the 2-increment smooth start and 1
+/// increment at full speed. Outside numbers: the pinion's roll at the end
+/// is the prescribed motion's integral, omega (t - ramp/2) (the cubic
+/// STEP's mean is 1/2), within 1e-6 deg; at full speed (the STEP's
+/// acceleration is zero at its end, so the gear's inertia carries no
+/// torque) the contact moment on the gear about its axis balances its load
+/// T1 z2/z1 = 100 N*m, and the pinion's driving torque is T1 = 50 N*m,
+/// within 3 % (Litvin & Fuentes 2004, sec. 6.1, as the static test).
+/// Cost: one static solve and three transient increments of ~11k nodes,
+/// about 2-5 minutes on 2 shared cores.
+#[test]
+fn gleason_transient_balances_the_load_at_full_speed() {
+    let dir = common::scratch("fe-tests", "gleason-dynamic");
+    gleason_50nm(&dir);
+    let out = bevelforge(
+        &[
+            "fe",
+            "g.toml",
+            "--out",
+            "out",
+            "--mesh",
+            "coarse",
+            "--positions",
+            "8",
+            "--dynamic",
+            "--dynamic-increments",
+            "1",
+        ],
+        &dir,
+    );
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(0), "{err}");
+    let fe = dir.join("out/gleason_20x40/fe");
+    let json: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(fe.join("fe.json")).unwrap()).unwrap();
+    assert_eq!(json["friction"], 0.0);
+    let d = &json["dynamic"];
+    let omega = 1000.0 * 6.0; // deg/s
+    let dt = 18.0 / 8.0 / omega;
+    assert!((d["increment_s"].as_f64().unwrap() / dt - 1.0).abs() < 1e-9);
+    assert!((d["density_t_per_mm3"][0].as_f64().unwrap() - 7.85e-9).abs() < 1e-15);
+    let samples = d["samples"].as_array().unwrap();
+    eprintln!(
+        "{}",
+        std::fs::read_to_string(fe.join("dynamic.csv")).unwrap()
+    );
+    let last = samples.last().unwrap();
+    let t = last["time_s"].as_f64().unwrap();
+    assert!((t / (3.0 * dt) - 1.0).abs() < 1e-6, "{t}");
+    let roll0 = json["positions"][0]["pinion_roll_rad"]
+        .as_f64()
+        .unwrap()
+        .to_degrees();
+    let roll = last["pinion_roll_deg"].as_f64().unwrap();
+    // ramp = 2 dt: omega (t - ramp / 2) = omega (t - dt).
+    let expect = roll0 + omega * (t - dt);
+    assert!((roll - expect).abs() < 1e-6, "{roll} vs {expect}");
+    let m = last["gear_contact_moment_nmm"].as_f64().unwrap();
+    assert!((m / 100_000.0 - 1.0).abs() < 0.03, "{m}");
+    let tp = last["pinion_torque_nmm"].as_f64().unwrap();
+    assert!((tp / 50_000.0 - 1.0).abs() < 0.03, "{tp}");
+    let csv = std::fs::read_to_string(fe.join("dynamic.csv")).unwrap();
+    assert!(csv.starts_with("time_s,pinion_roll_deg,peak_pressure_mpa,loaded_te_urad,"));
+    assert_eq!(csv.lines().count(), samples.len() + 1);
 }

@@ -304,23 +304,18 @@ pub fn cantilever(length: f64, height: f64, width: f64, force: f64, n: [usize; 3
     }
 }
 
-/// The cantilever of [`cantilever`] with mass (`density_t_per_mm3`,
+/// A cantilever `c` (of [`cantilever`]) given mass (`density_t_per_mm3`,
 /// t/mm^3 = N s^2/mm^4) and its tip load applied suddenly at time 0 in one
 /// *DYNAMIC step of `period_s` in fixed increments of `increment_s` (s),
 /// without physical or numerical damping (ALPHA = 0): the undamped step
 /// response, whose tip deflection swings between 0 and twice the static
 /// value at the first bending frequency.
-pub fn cantilever_suddenly_loaded(
-    length: f64,
-    height: f64,
-    width: f64,
-    force: f64,
-    n: [usize; 3],
+pub fn suddenly_loaded(
+    mut c: Cantilever,
     density_t_per_mm3: f64,
     increment_s: f64,
     period_s: f64,
 ) -> Cantilever {
-    let mut c = cantilever(length, height, width, force, n);
     c.deck.title = "bevelforge: cantilever, undamped step response".into();
     for s in &mut c.deck.sections {
         s.density_t_per_mm3 = Some(density_t_per_mm3);

@@ -171,7 +171,11 @@ pub fn dynamic_deck(m: &PairModel, s: &DynamicSettings) -> Deck {
         procedure: Procedure::Dynamic {
             increment_s: dt,
             period_s: end,
-            direct: false,
+            // Fixed increments: with contact, ccx's automatic control
+            // cut the 0.375 ms increment to 13 us after the first one on
+            // the Gleason pair (30 times the increments); fixed, every
+            // increment is an output time and the cost is known.
+            direct: true,
             alpha: -0.05,
         },
         load_amplitude: Some("LOAD".into()),

@@ -4,7 +4,10 @@
 //! materials (one per member), surface-to-surface penalty contact, rigid bodies, boundary
 //! conditions and a sequence of static steps. Pure: returns a `String`.
 //!
-//! Units: mm, N, MPa (N/mm^2), penalty slope N/mm^3.
+//! Numbers are written with ten significant digits: ccx reads a field of at
+//! most 20 characters.
+//!
+//! Units: mm, N, MPa (N/mm^2), penalty slope N/mm^3, s, t/mm^3.
 
 use super::mesh::{Face, HexMesh};
 use std::fmt::Write;
@@ -219,7 +222,7 @@ fn target(t: &Target) -> String {
 fn fix_line(out: &mut String, f: &Fix) {
     let _ = writeln!(
         out,
-        "{},{},{},{:e}",
+        "{},{},{},{:.9e}",
         target(&f.target),
         f.first,
         f.last,
@@ -277,13 +280,21 @@ impl Deck {
                 // *DENSITY after the material's *ELASTIC (sec. 7.39);
                 // insert before the *SOLID SECTION line just written.
                 let at = s.rfind("*SOLID SECTION").expect("just written");
-                s.insert_str(at, &format!("*DENSITY\n{rho:e}\n"));
+                s.insert_str(at, &format!("*DENSITY\n{rho:.9e}\n"));
             }
         }
         // *AMPLITUDE (sec. 7.3), total time.
         for a in &self.amplitudes {
             let _ = writeln!(s, "*AMPLITUDE,NAME={},TIME=TOTAL TIME", a.name);
-            list(&mut s, a.points.iter().map(|(t, v)| format!("{t:e},{v:e}")));
+            // Four pairs (8 entries) a line; ten digits a number (ccx
+            // reads at most 20 characters a field).
+            for chunk in a.points.chunks(4) {
+                let items: Vec<String> = chunk
+                    .iter()
+                    .map(|(t, v)| format!("{t:.9e},{v:.9e}"))
+                    .collect();
+                let _ = writeln!(s, "{}", items.join(","));
+            }
         }
         // *RIGID BODY (sec. 7.108).
         for rb in &self.rigid_bodies {
@@ -300,9 +311,9 @@ impl Deck {
         for (i, c) in self.contacts.iter().enumerate() {
             let _ = writeln!(s, "*SURFACE INTERACTION,NAME=SI{}", i + 1);
             s.push_str("*SURFACE BEHAVIOR,PRESSURE-OVERCLOSURE=LINEAR\n");
-            let _ = writeln!(s, "{:e}", c.law.penalty_n_per_mm3);
+            let _ = writeln!(s, "{:.9e}", c.law.penalty_n_per_mm3);
             if let Some(mu) = c.law.friction {
-                let _ = writeln!(s, "*FRICTION\n{mu},{:e}", c.law.stick_slope_n_per_mm3);
+                let _ = writeln!(s, "*FRICTION\n{mu:.9e},{:.9e}", c.law.stick_slope_n_per_mm3);
             }
             let _ = writeln!(
                 s,
@@ -318,7 +329,7 @@ impl Deck {
             for chunk in eq.chunks(4) {
                 let items: Vec<String> = chunk
                     .iter()
-                    .map(|(n, d, c)| format!("{},{d},{c:.12e}", n + 1))
+                    .map(|(n, d, c)| format!("{},{d},{c:.9e}", n + 1))
                     .collect();
                 let _ = writeln!(s, "{}", items.join(","));
             }
@@ -395,13 +406,13 @@ impl Deck {
                     None => s.push_str("*CLOAD,OP=NEW\n"),
                 }
                 for l in &st.loads {
-                    let _ = writeln!(s, "{},{},{:e}", l.node + 1, l.dof, l.value);
+                    let _ = writeln!(s, "{},{},{:.9e}", l.node + 1, l.dof, l.value);
                 }
             }
             if !st.pressures.is_empty() {
                 s.push_str("*DSLOAD,OP=NEW\n");
                 for (surf, p) in &st.pressures {
-                    let _ = writeln!(s, "{surf},P,{p:e}");
+                    let _ = writeln!(s, "{surf},P,{p:.9e}");
                 }
             }
             // Results: displacements and stresses to .frd, contact

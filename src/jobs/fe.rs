@@ -51,7 +51,6 @@ pub struct FeRequest {
 /// full), each one roll-position interval long.
 pub const RAMP_INCREMENTS: usize = 2;
 
-
 fn bad(key: &str, value: String, allowed: &str) -> Error {
     Error::Spec(SpecError::OutOfRange {
         key: key.into(),
