@@ -5,7 +5,8 @@
 //! (constant speed after a smooth start, the cubic STEP seed 000's drive
 //! used), the gear's rotation node free about the gear axis (its two other
 //! rotations held by *EQUATION) and loaded by the gear torque against its
-//! motion, started with the same smooth ramp. Every increment is an output
+//! motion, preloaded in a static first step with the pinion held. Every
+//! increment of the transient is an output
 //! time; [`read_dynamic`] reads each one back: peak contact pressure, the
 //! gear's rotation, the loaded transmission error, the contact moment about
 //! the gear axis and the pinion's driving torque. Pure: model in, deck out;
@@ -29,7 +30,7 @@ pub struct DynamicSettings {
     pub speed_pinion_rad_s: f64,
     /// Output increment, s.
     pub increment_s: f64,
-    /// Increments of the smooth start (speed and load from 0 to full).
+    /// Increments of the smooth start (speed from 0 to full).
     pub ramp_increments: usize,
     /// Increments at full speed after it.
     pub run_increments: usize,
@@ -120,46 +121,28 @@ pub fn dynamic_deck(m: &PairModel, s: &DynamicSettings) -> Deck {
     let ramp = s.ramp_s();
     let end = s.period_s();
     let theta_end = smooth_start_angle(end, s.speed_pinion_rad_s, ramp);
-    // Sampled at ten points an increment during the ramp, the increment
-    // times after it (linear there anyway).
-    let mut points: Vec<(f64, f64)> = Vec::new();
+    // Step time (the amplitude's default time base): the drive's angle
+    // over its final value, ten points an increment during the ramp, then
+    // linear to the end.
     let fine = 10 * s.ramp_increments.max(1);
-    for k in 0..=fine {
-        let t = ramp * k as f64 / fine as f64;
-        points.push((
-            t,
-            smooth_start_angle(t, s.speed_pinion_rad_s, ramp) / theta_end,
-        ));
-    }
-    points.push((end, 1.0));
-    let load: Vec<(f64, f64)> = (0..=fine)
+    let mut points: Vec<(f64, f64)> = (0..=fine)
         .map(|k| {
             let t = ramp * k as f64 / fine as f64;
             (
                 t,
-                if ramp > 0.0 {
-                    smooth_step(t / ramp)
-                } else {
-                    1.0
-                },
+                smooth_start_angle(t, s.speed_pinion_rad_s, ramp) / theta_end,
             )
         })
-        .chain(std::iter::once((end, 1.0)))
         .collect();
-    deck.amplitudes = vec![
-        Amplitude {
-            name: "DRIVE".into(),
-            points,
-        },
-        Amplitude {
-            name: "LOAD".into(),
-            points: load,
-        },
-    ];
+    points.push((end, 1.0));
+    deck.amplitudes = vec![Amplitude {
+        name: "DRIVE".into(),
+        points,
+    }];
     // The load torque T a on the gear against its motion: the gear turns
     // by -phi1 z1/z2 about its own axis (the placement), so the load acts
     // along +a.
-    let loads = (0..3)
+    let loads: Vec<ConcentratedLoad> = (0..3)
         .map(|k| ConcentratedLoad {
             node: g_rot,
             dof: k as u8 + 1,
@@ -167,29 +150,42 @@ pub fn dynamic_deck(m: &PairModel, s: &DynamicSettings) -> Deck {
         })
         .filter(|l| l.value != 0.0)
         .collect();
-    deck.steps = vec![Step {
-        procedure: Procedure::Dynamic {
-            increment_s: dt,
-            period_s: end,
-            // Fixed increments: with contact, ccx's automatic control
-            // cut the 0.375 ms increment to 13 us after the first one on
-            // the Gleason pair (30 times the increments); fixed, every
-            // increment is an output time and the cost is known.
-            direct: true,
-            alpha: -0.05,
+    let pinion_at = |value: f64| Fix {
+        target: Target::Node(p_rot),
+        first: 3,
+        last: 3,
+        value,
+    };
+    deck.steps = vec![
+        // Step 1, static: the pinion held, the gear pressed into it by its
+        // load, so the transient starts loaded and at rest in persistent
+        // contact. (Started unloaded, the light gear bounced off its
+        // initial overclosure and ccx's impact rules for dynamic contact,
+        // User's Manual 2.20 sec. 6.9.x "Dynamic calculations with
+        // contact", cut the increment thirtyfold.)
+        Step {
+            loads: loads.clone(),
+            fixes: vec![pinion_at(0.0)],
+            initial_increment: 1.0,
+            ..Step::default()
         },
-        load_amplitude: Some("LOAD".into()),
-        fix_amplitude: Some("DRIVE".into()),
-        loads,
-        fixes: vec![Fix {
-            target: Target::Node(p_rot),
-            first: 3,
-            last: 3,
-            value: theta_end,
-        }],
-        pressures: vec![],
-        initial_increment: dt / end,
-    }];
+        // Step 2, dynamic: the pinion follows the drive, the load stays.
+        Step {
+            procedure: Procedure::Dynamic {
+                increment_s: dt,
+                period_s: end,
+                // Fixed increments: every increment is an output time and
+                // the cost is known.
+                direct: true,
+                alpha: -0.05,
+            },
+            fix_amplitude: Some("DRIVE".into()),
+            loads,
+            fixes: vec![pinion_at(theta_end)],
+            initial_increment: dt / end,
+            ..Step::default()
+        },
+    ];
     deck
 }
 
@@ -210,15 +206,17 @@ pub struct DynamicSample {
     /// Moment of the contact forces on the gear about its axis, against
     /// its motion, N*mm (ccx's *CONTACT PRINT totals).
     pub gear_contact_moment_nmm: f64,
-    /// The gear's applied load torque at this time, N*mm.
+    /// The gear's applied load torque, N*mm (constant: preloaded).
     pub gear_load_nmm: f64,
     /// Driving torque on the pinion (the prescribed rotation's reaction
     /// moment about its axis), N*mm.
     pub pinion_torque_nmm: f64,
 }
 
+/// Same output time: the .frd header and the .dat write 7 to 10 digits,
+/// and fixed increments are far apart.
 fn near(a: f64, b: f64) -> bool {
-    (a - b).abs() <= 1e-9 * a.abs().max(b.abs()).max(1e-12)
+    (a - b).abs() <= 1e-4 * a.abs().max(b.abs()).max(1e-30)
 }
 
 /// Reads every output time of the transient run of `m` from the parsed
@@ -237,12 +235,23 @@ pub fn read_dynamic(
     let (p_rot, g_rot) = (m.ref_nodes[0].1, m.ref_nodes[1].1);
     let a = m.axes[1];
     let c = m.axis_points[1];
-    let disp = dat::series(dat_blocks, "displacements", "REFS");
-    let forces = dat::series(dat_blocks, "forces", "REFS");
-    let totals = dat::contact_totals_series(dat_text);
-    let contact = frd.series("CONTACT", 1);
+    // Step 1 (static preload) ends at total time 1; the transient's
+    // increments follow at 1 + t.
+    let dynamic = |t: f64| t > 1.0 + 1e-9;
+    let disp: Vec<&DatBlock> = dat::series(dat_blocks, "displacements", "REFS")
+        .into_iter()
+        .filter(|b| dynamic(b.time))
+        .collect();
+    let forces: Vec<&DatBlock> = dat::series(dat_blocks, "forces", "REFS")
+        .into_iter()
+        .filter(|b| dynamic(b.time))
+        .collect();
+    let totals: Vec<(f64, dat::ContactTotals)> = dat::contact_totals_series(dat_text)
+        .into_iter()
+        .filter(|(t, _)| dynamic(*t))
+        .collect();
+    let contact = frd.series("CONTACT", 2);
     let pinion_flank = deck_nodes(m, 0, &m.members[0].flank_nodes);
-    let ramp = s.ramp_s();
     let over_gear = m.overclosure_pinion_rad / s.ratio;
     let mut out = Vec::new();
     for d in &disp {
@@ -283,9 +292,8 @@ pub fn read_dynamic(
             .and_then(|b| b.node(p_rot))
             .map(|v| v[2])
             .unwrap_or(0.0);
-        let load = s.gear_torque_nmm * smooth_step(if ramp > 0.0 { t / ramp } else { 1.0 });
         out.push(DynamicSample {
-            time_s: t,
+            time_s: t - 1.0,
             pinion_roll_deg: (m.pinion_roll + theta1).to_degrees(),
             peak_pressure_mpa: peak,
             gear_rotation_rad: theta2,
@@ -293,7 +301,7 @@ pub fn read_dynamic(
             // overlaps by the overclosure, taken out first.
             loaded_te_urad: (theta2 + theta1 / s.ratio + over_gear) * 1e6,
             gear_contact_moment_nmm: moment,
-            gear_load_nmm: load,
+            gear_load_nmm: s.gear_torque_nmm,
             pinion_torque_nmm: torque,
         });
     }

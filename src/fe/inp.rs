@@ -118,7 +118,7 @@ pub struct ConcentratedLoad {
 
 /// A time history of a load or boundary value (*AMPLITUDE, sec. 7.3):
 /// the value at time t is the step's value times the amplitude, linear
-/// between the points (TIME=TOTAL TIME: t from the start of the analysis).
+/// between the points (t is step time, from the start of the step using it).
 #[derive(Debug, Clone)]
 pub struct Amplitude {
     /// Name (referred to by [`Step::load_amplitude`], [`Step::fix_amplitude`]).
@@ -283,9 +283,9 @@ impl Deck {
                 s.insert_str(at, &format!("*DENSITY\n{rho:.9e}\n"));
             }
         }
-        // *AMPLITUDE (sec. 7.3), total time.
+        // *AMPLITUDE (sec. 7.3), step time.
         for a in &self.amplitudes {
-            let _ = writeln!(s, "*AMPLITUDE,NAME={},TIME=TOTAL TIME", a.name);
+            let _ = writeln!(s, "*AMPLITUDE,NAME={}", a.name);
             // Four pairs (8 entries) a line; ten digits a number (ccx
             // reads at most 20 characters a field).
             for chunk in a.points.chunks(4) {
