@@ -401,8 +401,8 @@ fn friction_and_dynamic_options_are_checked_first() {
     for (args, says) in [
         (vec!["fe", "f.toml"], vec!["fe.friction", "0.7", "0 to 0.5"]),
         (
-            vec!["fe", "g.toml", "--friction", "-0.1"],
-            vec!["--friction", "-0.1", "0 to 0.5"],
+            vec!["fe", "g.toml", "--friction", "0.6"],
+            vec!["--friction", "0.6", "0 to 0.5"],
         ),
         (
             vec![

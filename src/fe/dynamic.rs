@@ -166,6 +166,7 @@ pub fn dynamic_deck(m: &PairModel, s: &DynamicSettings) -> Deck {
         Step {
             loads: loads.clone(),
             fixes: vec![pinion_at(0.0)],
+            energy_output: true,
             initial_increment: 1.0,
             ..Step::default()
         },

@@ -168,6 +168,10 @@ pub struct Step {
     pub pressures: Vec<(String, f64)>,
     /// Boundary conditions of this step (in addition to the model's).
     pub fixes: Vec<Fix>,
+    /// Also write the internal energy density (ENER) to the .frd: ccx 2.20
+    /// requires it in the first step of a nonlinear analysis with a
+    /// dynamic step (its energy checks of dynamic contact).
+    pub energy_output: bool,
     /// Initial time increment as a fraction of the step (contact converges
     /// from small increments).
     pub initial_increment: f64,
@@ -421,7 +425,8 @@ impl Deck {
             // (sec. 7.86, 7.49, 7.29, 7.85, 7.28).
             let _ = writeln!(
                 s,
-                "*NODE FILE,FREQUENCY={frequency}\nU\n*EL FILE,FREQUENCY={frequency}\nS"
+                "*NODE FILE,FREQUENCY={frequency}\nU\n*EL FILE,FREQUENCY={frequency}\nS{}",
+                if st.energy_output { ",ENER" } else { "" }
             );
             if !self.contacts.is_empty() {
                 let _ = writeln!(s, "*CONTACT FILE,FREQUENCY={frequency}\nCSTR");
