@@ -175,9 +175,12 @@ pub fn dynamic_deck(m: &PairModel, s: &DynamicSettings) -> Deck {
             procedure: Procedure::Dynamic {
                 increment_s: dt,
                 period_s: end,
-                // Fixed increments: every increment is an output time and
-                // the cost is known.
-                direct: true,
+                // Automatic increments capped at dt: ccx's energy checks of
+                // dynamic contact (impact rules, "energy residual in
+                // persistent contact") stop a fixed-increment (DIRECT) run
+                // of the pair after its first increment; free, ccx halves
+                // the increment where they ask. Every increment is written.
+                direct: false,
                 alpha: -0.05,
             },
             fix_amplitude: Some("DRIVE".into()),
