@@ -205,6 +205,10 @@ fn gleason_pair_torque_balance_and_outputs() {
     }
     let json: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(fe.join("fe.json")).unwrap()).unwrap();
+    // Frictionless by default (fe.friction = 0), said in both reports.
+    assert_eq!(json["friction"], 0.0);
+    let md = std::fs::read_to_string(fe.join("report.md")).unwrap();
+    assert!(md.contains("frictionless (mu = 0)"), "{md}");
     let p = &json["positions"][0];
     let reaction = p["gear_reaction_nmm"].as_f64().unwrap();
     assert!(
