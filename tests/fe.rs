@@ -223,6 +223,10 @@ fn gleason_pair_torque_balance_and_outputs() {
     }
     let json: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(fe.join("fe.json")).unwrap()).unwrap();
+    // Frictionless by default (fe.friction = 0), said in both reports.
+    assert_eq!(json["friction"], 0.0);
+    let md = std::fs::read_to_string(fe.join("report.md")).unwrap();
+    assert!(md.contains("frictionless (mu = 0)"), "{md}");
     let p = &json["positions"][0];
     let reaction = p["gear_reaction_nmm"].as_f64().unwrap();
     assert!(
@@ -502,4 +506,228 @@ fn crowned_gleason_mid_face_pressure_matches_ltca() {
     assert!((mid / p_lt - 1.0).abs() < 0.15, "{mid} vs {p_lt}");
     assert_eq!(path.first().unwrap().1, 0.0, "{path:?}");
     assert_eq!(path.last().unwrap().1, 0.0, "{path:?}");
+}
+
+/// A steel block 4 x 4 x 2 mm pressed with N = 1000 N on a steel base,
+/// pushed sideways first 0.2 um (within the elastic slip before sliding,
+/// mu p / lambda = 0.3 x 62.5 MPa / 1e4 N/mm^3 = 1.9 um: it sticks), then
+/// 0.02 mm (ten times that: it slides). Coulomb's law (Johnson, *Contact
+/// Mechanics*, 1985, sec. 7.1): while stuck the tangential force stays
+/// below mu N = 300 N; sliding, it equals mu N within 2 %. Cost: one small
+/// ccx solve (~600 nodes, three static steps), a few seconds.
+#[test]
+fn pushed_block_slides_at_mu_times_the_normal_force() {
+    let mu = 0.3;
+    let case = bevelforge::fe::cases::block_on_base(4.0, 1000.0, &[2e-4, 0.02], mu, 1e6, 2);
+    let out = run_ccx(&case.deck.to_inp(), "friction", None).unwrap();
+    let d = dat::parse(&out.dat).unwrap();
+    let limit = mu * case.normal_force_n;
+    let at = |step: usize| {
+        dat::at_step_end(&d, "forces", "REF", step)
+            .unwrap()
+            .node(case.ref_node)
+            .unwrap()
+            .to_vec()
+    };
+    let (stuck, sliding) = (at(2), at(3));
+    eprintln!("friction: stuck {stuck:?}, sliding {sliding:?}, mu N {limit}");
+    assert!(
+        stuck[0].abs() > 0.0 && stuck[0].abs() < 0.9 * limit,
+        "{stuck:?}"
+    );
+    assert!((sliding[0].abs() / limit - 1.0).abs() < 0.02, "{sliding:?}");
+    // The normal reaction is the pressing force in both.
+    for f in [&stuck, &sliding] {
+        assert!(
+            (f[1].abs() / case.normal_force_n - 1.0).abs() < 0.01,
+            "{f:?}"
+        );
+    }
+}
+
+/// The steel cantilever 50 x 5 x 2 mm (7.85e-9 t/mm^3), its 100 N tip load
+/// applied suddenly in an undamped *DYNAMIC step: a single degree of
+/// freedom under a step load swings between 0 and twice its static
+/// deflection (Clough & Penzien, *Dynamics of Structures*, 1993, sec.
+/// 4-2), here 2 x 0.9598 mm (the static value of the beam test above), and
+/// does so at the first bending frequency f1 = (1.875^2 / (2 pi)) sqrt(E I
+/// / (rho A L^4)) = 1671 Hz (Euler-Bernoulli; Clough & Penzien sec. 18-3).
+/// Peak deflection and the time between the first two peaks within 5 %.
+/// Checks the *DYNAMIC deck and the reading of every increment of the
+/// .dat. Cost: 68 increments (3 Newton iterations each: the tip's rigid
+/// body) of a 200-node model, a few seconds.
+#[test]
+fn suddenly_loaded_cantilever_swings_to_twice_static_at_f1() {
+    let (l, h, w, force, rho): (f64, f64, f64, f64, f64) = (50.0, 5.0, 2.0, 100.0, 7.85e-9);
+    let (e, i, a) = (STEEL.young_mpa, w * h.powi(3) / 12.0, w * h);
+    let f1 =
+        1.875f64.powi(2) / (2.0 * std::f64::consts::PI) * (e * i / (rho * a * l.powi(4))).sqrt();
+    let period = 1.0 / f1;
+    let case = bevelforge::fe::cases::suddenly_loaded(
+        cantilever(l, h, w, force, [10, 2, 1]),
+        rho,
+        period / 40.0,
+        1.7 * period,
+    );
+    let out = run_ccx(&case.deck.to_inp(), "cantilever-dyn", None).unwrap();
+    let d = dat::parse(&out.dat).unwrap();
+    let hist: Vec<(f64, f64)> = dat::series(&d, "displacements", "REF")
+        .iter()
+        .map(|b| (b.time, -b.rows[0].1[1]))
+        .collect();
+    assert!(hist.len() > 60, "{}", hist.len());
+    let g = e / (2.0 * (1.0 + STEEL.poisson));
+    let stat = force * l.powi(3) / (3.0 * e * i) + force * l / (5.0 / 6.0 * g * a);
+    // Peaks: local maxima, refined by the parabola through the three points.
+    let mut peaks = Vec::new();
+    for k in 1..hist.len() - 1 {
+        let (a0, a1, a2) = (hist[k - 1], hist[k], hist[k + 1]);
+        if a1.1 > a0.1 && a1.1 >= a2.1 {
+            let dt = a1.0 - a0.0;
+            let den = a0.1 - 2.0 * a1.1 + a2.1;
+            let s = 0.5 * (a0.1 - a2.1) / den;
+            peaks.push((a1.0 + s * dt, a1.1 - 0.25 * (a0.1 - a2.1) * s));
+        }
+    }
+    eprintln!("f1 {f1:.1} Hz, static {stat:.4} mm, peaks {peaks:?}");
+    // Higher modes ripple on the first; the two largest peaks are the first mode's.
+    peaks.sort_by(|a, b| b.1.partial_cmp(&a.1).unwrap());
+    let (p1, p2) = (peaks[0], peaks[1]);
+    assert!(
+        (p1.1 / (2.0 * stat) - 1.0).abs() < 0.05,
+        "{p1:?} vs {}",
+        2.0 * stat
+    );
+    let t = (p1.0 - p2.0).abs();
+    assert!((t / period - 1.0).abs() < 0.05, "{t} vs {period}");
+}
+
+/// `fe.friction` and `--friction` outside 0 to 0.5, and a transient past
+/// the work budget, are refused before any computation: exit 2 naming the
+/// key or option, the value and what is allowed, nothing written. Cost:
+/// under a second.
+#[test]
+fn friction_and_dynamic_options_are_checked_first() {
+    let dir = common::scratch("fe-tests", "options");
+    gleason_50nm(&dir);
+    let text = std::fs::read_to_string(dir.join("g.toml")).unwrap();
+    std::fs::write(
+        dir.join("f.toml"),
+        format!("{text}\n[fe]\nfriction = 0.7\n"),
+    )
+    .unwrap();
+    for (args, says) in [
+        (vec!["fe", "f.toml"], vec!["fe.friction", "0.7", "0 to 0.5"]),
+        (
+            vec!["fe", "g.toml", "--friction", "0.6"],
+            vec!["--friction", "0.6", "0 to 0.5"],
+        ),
+        (
+            vec![
+                "fe",
+                "g.toml",
+                "--dynamic",
+                "--mesh",
+                "fine",
+                "--teeth",
+                "5",
+                "--positions",
+                "24",
+            ],
+            vec!["--dynamic", "24 increments", "at most 400000 elements"],
+        ),
+        (
+            vec!["fe", "g.toml", "--dynamic-increments", "3"],
+            vec!["--dynamic-increments", "only with --dynamic"],
+        ),
+    ] {
+        let mut a = args.clone();
+        a.extend(["--out", "out"]);
+        let out = bevelforge(&a, &dir);
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(2), "{args:?}: {err}");
+        for s in says {
+            assert!(err.contains(s), "{args:?}: `{s}` not in {err}");
+        }
+        assert!(files_under(&dir.join("out")).is_empty());
+    }
+}
+
+/// The transient run of the Gleason 20:40 pair at 50 N*m and 1000 rpm,
+/// coarse mesh, one tooth per member (the pair in contact at the start; it
+/// stays in contact over the 1.5 deg run), 24 roll positions a mesh cycle
+/// (output increment = (18 deg / 24) / 6000 deg/s = 0.125 ms): the static
+/// preload, the 2-increment smooth start and 1 increment at full speed.
+/// Outside numbers: the pinion's roll at the end is the prescribed
+/// motion's integral, omega (t - ramp/2) (the cubic STEP's mean is 1/2),
+/// within 1e-6 deg; at full speed (the STEP's acceleration is zero at its
+/// end, so the gear's inertia carries no torque) the contact moment on the
+/// gear about its axis balances its load T1 z2/z1 = 100 N*m, and the
+/// pinion's driving torque is T1 = 50 N*m, within 3 % (Litvin & Fuentes
+/// 2004, sec. 6.1, as the static test); densities 7850 kg/m^3 = 7.85e-9
+/// t/mm^3. Cost: two static solves (the position and the preload) and the
+/// transient's increments of a ~4k-node model, about 1-3 minutes on 2
+/// shared cores once it runs.
+///
+/// NOT PASSING YET, so ignored (`cargo test --release --locked --test fe
+/// -- --ignored gleason_transient` runs it): ccx 2.20's energy checks of
+/// dynamic contact cut the 0.125 ms increment to about 13 us after the
+/// smooth start's first increment and later stop with "too many cutbacks"
+/// (fixed DIRECT increments stop after one increment with "solution seems
+/// to diverge"). The deck writer and the multi-increment readers are
+/// checked on the cantilever above.
+#[test]
+#[ignore = "ccx 2.20 stops the pair's transient with too many cutbacks (see the doc comment)"]
+fn gleason_transient_balances_the_load_at_full_speed() {
+    let dir = common::scratch("fe-tests", "gleason-dynamic");
+    gleason_50nm(&dir);
+    let out = bevelforge(
+        &[
+            "fe",
+            "g.toml",
+            "--out",
+            "out",
+            "--mesh",
+            "coarse",
+            "--teeth",
+            "1",
+            "--positions",
+            "24",
+            "--dynamic",
+            "--dynamic-increments",
+            "1",
+        ],
+        &dir,
+    );
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(0), "{err}");
+    let fe = dir.join("out/gleason_20x40/fe");
+    let json: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(fe.join("fe.json")).unwrap()).unwrap();
+    assert_eq!(json["friction"], 0.0);
+    let d = &json["dynamic"];
+    let omega = 1000.0 * 6.0; // deg/s
+    let dt = 18.0 / 24.0 / omega;
+    assert!((d["increment_s"].as_f64().unwrap() / dt - 1.0).abs() < 1e-9);
+    assert!((d["density_t_per_mm3"][0].as_f64().unwrap() - 7.85e-9).abs() < 1e-15);
+    let samples = d["samples"].as_array().unwrap();
+    let csv = std::fs::read_to_string(fe.join("dynamic.csv")).unwrap();
+    eprintln!("{csv}");
+    let last = samples.last().unwrap();
+    let t = last["time_s"].as_f64().unwrap();
+    assert!((t / (3.0 * dt) - 1.0).abs() < 1e-5, "{t}");
+    let roll0 = json["positions"][0]["pinion_roll_rad"]
+        .as_f64()
+        .unwrap()
+        .to_degrees();
+    let roll = last["pinion_roll_deg"].as_f64().unwrap();
+    // ramp = 2 dt: omega (t - ramp / 2) = omega (t - dt).
+    let expect = roll0 + omega * (t - dt);
+    assert!((roll - expect).abs() < 1e-6, "{roll} vs {expect}");
+    let m = last["gear_contact_moment_nmm"].as_f64().unwrap();
+    assert!((m / 100_000.0 - 1.0).abs() < 0.03, "{m}");
+    let tp = last["pinion_torque_nmm"].as_f64().unwrap();
+    assert!((tp / 50_000.0 - 1.0).abs() < 0.03, "{tp}");
+    assert!(csv.starts_with("time_s,pinion_roll_deg,peak_pressure_mpa,loaded_te_urad,"));
+    assert_eq!(csv.lines().count(), samples.len() + 1);
 }

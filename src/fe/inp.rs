@@ -4,7 +4,10 @@
 //! materials (one per member), surface-to-surface penalty contact, rigid bodies, boundary
 //! conditions and a sequence of static steps. Pure: returns a `String`.
 //!
-//! Units: mm, N, MPa (N/mm^2), penalty slope N/mm^3.
+//! Numbers are written with ten significant digits: ccx reads a field of at
+//! most 20 characters.
+//!
+//! Units: mm, N, MPa (N/mm^2), penalty slope N/mm^3, s, t/mm^3.
 
 use super::mesh::{Face, HexMesh};
 use std::fmt::Write;
@@ -26,6 +29,10 @@ pub struct SolidSection {
     pub elastic: Elastic,
     /// Elements it covers (0-based mesh indices).
     pub elements: std::ops::Range<usize>,
+    /// Mass density for a dynamic step (*DENSITY, sec. 7.39), in the
+    /// mm-N-s system's mass unit per mm^3: t/mm^3 = N s^2/mm^4 (steel
+    /// 7850 kg/m^3 = 7.85e-9); `None`: no mass (static steps only).
+    pub density_t_per_mm3: Option<f64>,
 }
 
 /// The contact law of one surface pair (User's Manual sec. 5.7.3 and
@@ -38,6 +45,16 @@ pub struct ContactLaw {
     pub friction: Option<f64>,
     /// Stick slope of the friction law, N/mm^3 (used with friction only).
     pub stick_slope_n_per_mm3: f64,
+}
+
+/// Stick slope of the friction law from the penalty slope, N/mm^3: 1/100
+/// of it, as the CalculiX 2.20 User's Manual advises under *FRICTION (the
+/// stick slope "should be chosen to be about 100 times smaller than the
+/// spring constant"), so the tangential springs do not stiffen the contact
+/// iterations while the elastic slip before sliding, mu p / lambda, stays
+/// small.
+pub fn stick_slope(penalty_n_per_mm3: f64) -> f64 {
+    penalty_n_per_mm3 / 100.0
 }
 
 /// A surface-to-surface contact pair.
@@ -99,16 +116,62 @@ pub struct ConcentratedLoad {
     pub value: f64,
 }
 
-/// One static step (*STEP / *STATIC, User's Manual sec. 7.121): the loads
-/// and boundary values are those of this step only (OP=NEW).
+/// A time history of a load or boundary value (*AMPLITUDE, sec. 7.3):
+/// the value at time t is the step's value times the amplitude, linear
+/// between the points (t is step time, from the start of the step using it).
+#[derive(Debug, Clone)]
+pub struct Amplitude {
+    /// Name (referred to by [`Step::load_amplitude`], [`Step::fix_amplitude`]).
+    pub name: String,
+    /// (time s, factor 1) pairs, time increasing.
+    pub points: Vec<(f64, f64)>,
+}
+
+/// What a step solves.
+#[derive(Debug, Clone, Copy, Default)]
+pub enum Procedure {
+    /// *STATIC (sec. 7.121): step time 1, loads ramped over it.
+    #[default]
+    Static,
+    /// *DYNAMIC (sec. 7.37): implicit direct integration of the equations of
+    /// motion by the alpha method (Hilber-Hughes-Taylor; Miranda et al.
+    /// 1989 as cited there), loads at full value from the step's start
+    /// unless an amplitude says otherwise. Needs densities.
+    Dynamic {
+        /// Time increment, s (the initial one; fixed with `direct`).
+        increment_s: f64,
+        /// Step period, s.
+        period_s: f64,
+        /// Keep the increment fixed (DIRECT): ccx stops if an increment
+        /// does not converge instead of cutting it back.
+        direct: bool,
+        /// ALPHA, -1/3 to 0: 0 adds no numerical damping (the trapezoidal
+        /// rule); ccx's default is -0.05.
+        alpha: f64,
+    },
+}
+
+/// One step (*STEP with *STATIC or *DYNAMIC, User's Manual sec. 7.121,
+/// 7.37): the loads and boundary values are those of this step only (OP=NEW).
 #[derive(Debug, Clone, Default)]
 pub struct Step {
+    /// Static (default) or dynamic.
+    pub procedure: Procedure,
+    /// Amplitude of this step's concentrated loads, if any.
+    pub load_amplitude: Option<String>,
+    /// Amplitude of this step's own boundary values, if any (the model's
+    /// fixes, zero, are listed with it; zero times any factor stays zero).
+    pub fix_amplitude: Option<String>,
     /// Concentrated loads.
     pub loads: Vec<ConcentratedLoad>,
     /// Uniform pressures on surfaces (*DSLOAD, P): surface name, MPa.
     pub pressures: Vec<(String, f64)>,
     /// Boundary conditions of this step (in addition to the model's).
     pub fixes: Vec<Fix>,
+    /// Also write the internal energy density (ENER) to the .frd: ccx 2.20
+    /// requires it in the first step of a nonlinear analysis with a
+    /// dynamic step (its energy checks of dynamic contact).
+    pub energy_output: bool,
     /// Initial time increment as a fraction of the step (contact converges
     /// from small increments).
     pub initial_increment: f64,
@@ -135,6 +198,11 @@ pub struct Deck {
     pub fixes: Vec<Fix>,
     /// Node sets whose displacements are printed to the .dat file each step.
     pub printed_sets: Vec<String>,
+    /// Amplitudes the steps refer to.
+    pub amplitudes: Vec<Amplitude>,
+    /// Linear constraints sum c_i u(node_i, dof_i) = 0 (*EQUATION, sec.
+    /// 7.47; node 0-based, dof 1..3), the first term's dof the one eliminated.
+    pub equations: Vec<Vec<(usize, u8, f64)>>,
     /// The steps.
     pub steps: Vec<Step>,
 }
@@ -158,7 +226,7 @@ fn target(t: &Target) -> String {
 fn fix_line(out: &mut String, f: &Fix) {
     let _ = writeln!(
         out,
-        "{},{},{},{:e}",
+        "{},{},{},{:.9e}",
         target(&f.target),
         f.first,
         f.last,
@@ -212,6 +280,25 @@ impl Deck {
                 sec.elastic.poisson,
                 k = i + 1
             );
+            if let Some(rho) = sec.density_t_per_mm3 {
+                // *DENSITY after the material's *ELASTIC (sec. 7.39);
+                // insert before the *SOLID SECTION line just written.
+                let at = s.rfind("*SOLID SECTION").expect("just written");
+                s.insert_str(at, &format!("*DENSITY\n{rho:.9e}\n"));
+            }
+        }
+        // *AMPLITUDE (sec. 7.3), step time.
+        for a in &self.amplitudes {
+            let _ = writeln!(s, "*AMPLITUDE,NAME={}", a.name);
+            // Four pairs (8 entries) a line; ten digits a number (ccx
+            // reads at most 20 characters a field).
+            for chunk in a.points.chunks(4) {
+                let items: Vec<String> = chunk
+                    .iter()
+                    .map(|(t, v)| format!("{t:.9e},{v:.9e}"))
+                    .collect();
+                let _ = writeln!(s, "{}", items.join(","));
+            }
         }
         // *RIGID BODY (sec. 7.108).
         for rb in &self.rigid_bodies {
@@ -228,9 +315,9 @@ impl Deck {
         for (i, c) in self.contacts.iter().enumerate() {
             let _ = writeln!(s, "*SURFACE INTERACTION,NAME=SI{}", i + 1);
             s.push_str("*SURFACE BEHAVIOR,PRESSURE-OVERCLOSURE=LINEAR\n");
-            let _ = writeln!(s, "{:e}", c.law.penalty_n_per_mm3);
+            let _ = writeln!(s, "{:.9e}", c.law.penalty_n_per_mm3);
             if let Some(mu) = c.law.friction {
-                let _ = writeln!(s, "*FRICTION\n{mu},{:e}", c.law.stick_slope_n_per_mm3);
+                let _ = writeln!(s, "*FRICTION\n{mu:.9e},{:.9e}", c.law.stick_slope_n_per_mm3);
             }
             let _ = writeln!(
                 s,
@@ -239,6 +326,17 @@ impl Deck {
                 c.slave,
                 c.master
             );
+        }
+        for eq in &self.equations {
+            let _ = writeln!(s, "*EQUATION\n{}", eq.len());
+            // At most four terms (12 entries) a line.
+            for chunk in eq.chunks(4) {
+                let items: Vec<String> = chunk
+                    .iter()
+                    .map(|(n, d, c)| format!("{},{d},{c:.9e}", n + 1))
+                    .collect();
+                let _ = writeln!(s, "{}", items.join(","));
+            }
         }
         if !self.fixes.is_empty() {
             s.push_str("*BOUNDARY\n");
@@ -250,44 +348,91 @@ impl Deck {
             let _ = writeln!(s, "** step {}", k + 1);
             // INC: the increment budget of one step; contact usually needs
             // tens (sec. 7.121).
-            s.push_str("*STEP,INC=200\n*STATIC\n");
-            // initial increment, step time 1, minimum 1e-5, maximum 0.5 (a
-            // contact step needs a few increments to settle).
-            let _ = writeln!(
-                s,
-                "{:e},1.,1e-5,{:e}",
-                st.initial_increment.clamp(1e-4, 1.0),
-                st.initial_increment.clamp(1e-4, 1.0).max(0.5)
-            );
+            let frequency = match st.procedure {
+                Procedure::Static => {
+                    s.push_str("*STEP,INC=200\n*STATIC\n");
+                    // initial increment, step time 1, minimum 1e-5, maximum 0.5 (a
+                    // contact step needs a few increments to settle).
+                    let _ = writeln!(
+                        s,
+                        "{:e},1.,1e-5,{:e}",
+                        st.initial_increment.clamp(1e-4, 1.0),
+                        st.initial_increment.clamp(1e-4, 1.0).max(0.5)
+                    );
+                    // Only the converged end of the step (ccx always
+                    // writes a step's last increment).
+                    10000
+                }
+                Procedure::Dynamic {
+                    increment_s,
+                    period_s,
+                    direct,
+                    alpha,
+                } => {
+                    // INC: enough for the period at the increment plus
+                    // cut-backs.
+                    let inc = (4.0 * period_s / increment_s).ceil() as usize + 100;
+                    let _ = writeln!(
+                        s,
+                        "*STEP,INC={inc}\n*DYNAMIC{},ALPHA={alpha}",
+                        if direct { ",DIRECT" } else { "" }
+                    );
+                    // initial increment, period, minimum (1e-4 of the
+                    // increment), maximum = the increment: every increment
+                    // is an output time. Ten digits: ccx reads a number
+                    // field of at most 20 characters.
+                    let _ = writeln!(
+                        s,
+                        "{increment_s:.9e},{period_s:.9e},{:.9e},{increment_s:.9e}",
+                        1e-4 * increment_s
+                    );
+                    // Every increment written (the time history).
+                    1
+                }
+            };
             if !st.fixes.is_empty() {
-                s.push_str("*BOUNDARY,OP=NEW\n");
+                match &st.fix_amplitude {
+                    Some(a) => {
+                        let _ = writeln!(s, "*BOUNDARY,OP=NEW,AMPLITUDE={a}");
+                    }
+                    None => s.push_str("*BOUNDARY,OP=NEW\n"),
+                }
                 for f in self.fixes.iter().chain(&st.fixes) {
                     fix_line(&mut s, f);
                 }
             }
             // OP=NEW: a step's loads replace the previous step's.
             if !st.loads.is_empty() {
-                s.push_str("*CLOAD,OP=NEW\n");
+                match &st.load_amplitude {
+                    Some(a) => {
+                        let _ = writeln!(s, "*CLOAD,OP=NEW,AMPLITUDE={a}");
+                    }
+                    None => s.push_str("*CLOAD,OP=NEW\n"),
+                }
                 for l in &st.loads {
-                    let _ = writeln!(s, "{},{},{:e}", l.node + 1, l.dof, l.value);
+                    let _ = writeln!(s, "{},{},{:.9e}", l.node + 1, l.dof, l.value);
                 }
             }
             if !st.pressures.is_empty() {
                 s.push_str("*DSLOAD,OP=NEW\n");
                 for (surf, p) in &st.pressures {
-                    let _ = writeln!(s, "{surf},P,{p:e}");
+                    let _ = writeln!(s, "{surf},P,{p:.9e}");
                 }
             }
             // Results: displacements and stresses to .frd, contact
             // stresses (CSTR: COPEN, CSLIP, CPRESS, CSHEAR) to .frd,
             // the printed sets' displacements and reaction forces to .dat
             // (sec. 7.86, 7.49, 7.29, 7.85, 7.28).
-            // FREQUENCY: only the converged end of the step (ccx always
-            // writes a step's last increment).
-            s.push_str(
-                "*NODE FILE,FREQUENCY=10000\nU\n*EL FILE,FREQUENCY=10000\nS\n\
-                 *CONTACT FILE,FREQUENCY=10000\nCSTR\n",
+            let _ = writeln!(
+                s,
+                "*NODE FILE,FREQUENCY={frequency}\nU\n*EL FILE,FREQUENCY={frequency}\nS{}",
+                if st.energy_output { ",ENER" } else { "" }
             );
+            if !self.contacts.is_empty() {
+                let _ = writeln!(s, "*CONTACT FILE,FREQUENCY={frequency}\nCSTR");
+            }
+            // Printed every increment (ccx's default), which a dynamic
+            // step's history needs and a static step's reader skips.
             // Each contact pair's force and moment sums (CF, sec. 7.30).
             for c in &self.contacts {
                 let _ = writeln!(

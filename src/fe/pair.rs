@@ -300,7 +300,10 @@ pub fn pair_model(
     let law = ContactLaw {
         penalty_n_per_mm3: penalty(s.e_star_mpa, s.hertz_half_width_mm),
         friction: s.friction,
-        stick_slope_n_per_mm3: penalty(s.e_star_mpa, s.hertz_half_width_mm),
+        stick_slope_n_per_mm3: super::inp::stick_slope(penalty(
+            s.e_star_mpa,
+            s.hertz_half_width_mm,
+        )),
     };
     let deck = Deck {
         title: format!("bevelforge fe: pinion roll {:.6} rad", phi1),
@@ -324,10 +327,12 @@ pub fn pair_model(
             SolidSection {
                 elastic: s.materials[0],
                 elements: 0..eoff,
+                density_t_per_mm3: None,
             },
             SolidSection {
                 elastic: s.materials[1],
                 elements: eoff..eoff + gm.mesh.elements.len(),
+                density_t_per_mm3: None,
             },
         ],
         contacts: vec![ContactPair {
@@ -356,6 +361,8 @@ pub fn pair_model(
             fix(g_rot, 1, 3),
         ],
         printed_sets: vec!["REFS".into()],
+        amplitudes: vec![],
+        equations: vec![],
         steps: vec![Step {
             loads: vec![ConcentratedLoad {
                 node: p_rot,
