@@ -634,7 +634,7 @@ fn friction_and_dynamic_options_are_checked_first() {
                 "--positions",
                 "24",
             ],
-            vec!["--dynamic", "24 increments", "at most 400000 elements"],
+            vec!["--dynamic", "24 increments", "at most 200000 elements"],
         ),
         (
             vec!["fe", "g.toml", "--dynamic-increments", "3"],
