@@ -89,36 +89,7 @@ pub enum ForceLaw {
 impl ForceLaw {
     /// The same law with stiffness and damping scaled by `s` (one slice's share).
     pub fn scaled(&self, s: f64) -> ForceLaw {
-        match *self {
-            ForceLaw::Impact { k, e, cmax, d } => ForceLaw::Impact {
-                k: k * s,
-                e,
-                cmax: cmax * s,
-                d,
-            },
-            ForceLaw::Recurdyn { k, c, m1, m2, m3 } => ForceLaw::Recurdyn {
-                k: k * s,
-                c: c * s,
-                m1,
-                m2,
-                m3,
-            },
-            ForceLaw::Line {
-                length,
-                compliance,
-                e_star,
-                radii,
-                cmax,
-                d,
-            } => ForceLaw::Line {
-                length: length * s,
-                compliance,
-                e_star,
-                radii,
-                cmax: cmax * s,
-                d,
-            },
-        }
+        self.with_parts(s, s)
     }
 
     /// The same law with its spring part scaled by `s` and its damping as
@@ -128,16 +99,22 @@ impl ForceLaw {
     /// delta_c(F/(sL)) solves F = s f(x) where delta(f) = x on length L.
     /// The FE mesh stiffness table sets `s` (`fe_stiffness`).
     pub fn stiffened(&self, s: f64) -> ForceLaw {
+        self.with_parts(s, 1.0)
+    }
+
+    /// The law with its spring part scaled by `spring` and its damping by
+    /// `damping` (for the line law the spring part is the face length).
+    fn with_parts(&self, spring: f64, damping: f64) -> ForceLaw {
         match *self {
             ForceLaw::Impact { k, e, cmax, d } => ForceLaw::Impact {
-                k: k * s,
+                k: k * spring,
                 e,
-                cmax,
+                cmax: cmax * damping,
                 d,
             },
             ForceLaw::Recurdyn { k, c, m1, m2, m3 } => ForceLaw::Recurdyn {
-                k: k * s,
-                c,
+                k: k * spring,
+                c: c * damping,
                 m1,
                 m2,
                 m3,
@@ -150,11 +127,11 @@ impl ForceLaw {
                 cmax,
                 d,
             } => ForceLaw::Line {
-                length: length * s,
+                length: length * spring,
                 compliance,
                 e_star,
                 radii,
-                cmax,
+                cmax: cmax * damping,
                 d,
             },
         }
