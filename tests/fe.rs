@@ -452,11 +452,11 @@ fn gleason_mid_face_pressure_matches_hertz_and_peaks_at_the_ends() {
 /// `bevelforge ltca`), coarse mesh, one tooth a member. The FE pressure at
 /// mid-face is within 15 % of LTCA's peak, and neither end of the face
 /// carries pressure (the crowned contact is an ellipse inside the face,
-/// where the uncrowned line contact has its end peaks). Not checked, and
-/// not true on this mesh: that the FE's largest nodal pressure is at
-/// mid-face. It is an overshoot of the extrapolated nodal pressure at the
-/// contact's toe end (README, FE). Cost: one ccx solve of ~10 k nodes,
-/// 90-120 s, and LTCA at one position, about 2 s.
+/// where the uncrowned line contact has its end peaks), and the FE peak
+/// lies in the middle of the face (0.35 <= t <= 0.65) within 15 % of
+/// LTCA's peak (the crowned pair's mesh has twice the elements along the
+/// face: `fe::gear::for_crowning`). Cost: one ccx solve of ~20 k nodes,
+/// 2-4 minutes, and LTCA at one position, about 2 s.
 #[test]
 fn crowned_gleason_mid_face_pressure_matches_ltca() {
     let dir = common::scratch("fe-tests", "gleason-crowned");
@@ -506,6 +506,12 @@ fn crowned_gleason_mid_face_pressure_matches_ltca() {
     assert!((mid / p_lt - 1.0).abs() < 0.15, "{mid} vs {p_lt}");
     assert_eq!(path.first().unwrap().1, 0.0, "{path:?}");
     assert_eq!(path.last().unwrap().1, 0.0, "{path:?}");
+    // The peak has moved to the middle of the face and agrees with LTCA's.
+    let p = &json["positions"][0];
+    let peak = p["peak_contact_pressure_mpa"].as_f64().unwrap();
+    let t_peak = p["peak_at"]["t"].as_f64().unwrap();
+    assert!((0.35..=0.65).contains(&t_peak), "{t_peak}");
+    assert!((peak / p_lt - 1.0).abs() < 0.15, "{peak} vs {p_lt}");
 }
 
 /// A steel block 4 x 4 x 2 mm pressed with N = 1000 N on a steel base,

@@ -102,6 +102,25 @@ impl Level {
     }
 }
 
+/// The density for a pair with or without lengthwise crowning: a crowned
+/// pair carries its load on an ellipse whose pressure changes along the
+/// face, and with the level's own count along the face an element at the
+/// ellipse's end is partly in contact and its extrapolated nodal pressure
+/// overshoots (coarse, Gleason 20:40 crowned 0.015 mm: 883 MPa at the toe
+/// end against 869 mid-face). Twice the elements along the face put the
+/// peak at mid-face (846 MPa at t 0.50; README, FE). An uncrowned line
+/// contact is uniform along the face and keeps the level's count.
+pub fn for_crowning(d: Density, crowned: bool) -> Density {
+    if crowned {
+        Density {
+            along: 2 * d.along,
+            ..d
+        }
+    } else {
+        d
+    }
+}
+
 /// Which flank.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
 pub enum Flank {

@@ -255,7 +255,10 @@ pub fn fe_job(spec: &PairSpec, trust: Trust, req: &FeRequest, out: &Path) -> Res
     let hz = crate::fe::pair::nominal_contact(&design, t1, e_star);
     let settings = PairSettings {
         teeth: req.teeth,
-        density: req.level.density(),
+        density: crate::fe::gear::for_crowning(
+            req.level.density(),
+            spec.pinion.crowning > 0.0 || spec.gear.crowning > 0.0,
+        ),
         torque_pinion_nmm: t1,
         // Each member its own material (E* above combines them).
         materials: [0, 1].map(|i| crate::fe::inp::Elastic {
