@@ -38,7 +38,6 @@ fn one_position(c: &mut Criterion) {
             materials: [STEEL; 2],
             e_star_mpa: e_star,
             hertz_half_width_mm: hz.half_width_mm,
-            band_half_width_mm: hz.half_width_mm,
             mounting: Mounting::default(),
             friction: None,
         };

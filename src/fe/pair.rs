@@ -33,13 +33,11 @@ pub struct PairSettings {
     pub materials: [Elastic; 2],
     /// Contact modulus E* of the two, MPa (for the penalty).
     pub e_star_mpa: f64,
-    /// Nominal Hertz half-width at mid-face, mm (for the penalty).
+    /// Nominal Hertz half-width at mid-face, mm: sizes the penalty and the
+    /// contact bands (sizing the bands from LTCA's pressure instead, for a
+    /// crowned pair's wider ellipse, was tried and made the uncrowned
+    /// mid-face reading worse: README, FE).
     pub hertz_half_width_mm: f64,
-    /// Half-width the contact bands are sized by, mm. The job passes the
-    /// nominal one; a crowned pair's ellipse is wider than the uniform
-    /// strip and would want more (sizing it from LTCA's pressure was tried
-    /// and made the uncrowned mid-face reading worse: README, FE).
-    pub band_half_width_mm: f64,
     /// Mounting errors (mm, rad).
     pub mounting: Mounting,
     /// Coulomb friction, 1; `None` frictionless.
@@ -259,7 +257,7 @@ pub fn pair_model(
         models,
         &state,
         &pl,
-        s.band_half_width_mm,
+        s.hertz_half_width_mm,
         s.density.per_half_width,
     );
     let zs = [p.teeth as i64, g.teeth as i64];

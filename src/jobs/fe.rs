@@ -267,7 +267,6 @@ pub fn fe_job(spec: &PairSpec, trust: Trust, req: &FeRequest, out: &Path) -> Res
         }),
         e_star_mpa: e_star,
         hertz_half_width_mm: hz.half_width_mm,
-        band_half_width_mm: hz.half_width_mm,
         mounting: req.mounting,
         friction: (mu > 0.0).then_some(mu),
     };
