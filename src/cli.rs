@@ -72,9 +72,10 @@ pub struct SweepArgs {
     /// Worker threads (default: one per core).
     #[arg(long, value_name = "N", value_parser = clap::value_parser!(u32).range(1..=4096))]
     pub jobs: Option<u32>,
-    /// Run only shard I of N (1-based): points p (0-based) with p % N == I-1.
-    #[arg(long, value_name = "I/N")]
-    pub shard: Option<crate::batch::Shard>,
+    /// Run only shard I of N (1-based): points p (0-based) with p % N == I-1;
+    /// `auto`: I and N from a Slurm array or a Kubernetes Indexed Job.
+    #[arg(long, value_name = "I/N|auto")]
+    pub shard: Option<crate::batch::ShardChoice>,
 }
 
 /// Subcommands of `sweep`.
@@ -207,9 +208,12 @@ pub struct BatchArgs {
     /// Skip rows whose folder is up to date with their input.
     #[arg(long)]
     pub resume: bool,
-    /// Run only shard I of N (1-based): rows at positions p with p % N == I-1.
-    #[arg(long, value_name = "I/N")]
-    pub shard: Option<crate::batch::Shard>,
+    /// Run only shard I of N (1-based): rows at positions p with p % N == I-1;
+    /// `auto`: I and N from a Slurm array (SLURM_ARRAY_TASK_ID, _COUNT or
+    /// _MIN/_MAX) or a Kubernetes Indexed Job (JOB_COMPLETION_INDEX with
+    /// BEVELFORGE_SHARD_COUNT).
+    #[arg(long, value_name = "I/N|auto")]
+    pub shard: Option<crate::batch::ShardChoice>,
     /// Files to write per row, comma-separated.
     #[arg(
         long,
@@ -535,7 +539,7 @@ pub fn run(cli: Cli) -> Result<String, Error> {
                 file: a.file.expect("clap requires FILE without a subcommand"),
                 out: a.out,
                 jobs: a.jobs.map(|n| n as usize),
-                shard: a.shard,
+                shard: shard(a.shard)?,
             }),
         },
         Command::Stress(a) => {
@@ -638,11 +642,19 @@ fn batch(a: BatchArgs) -> Result<String, Error> {
         out: a.out,
         jobs: a.jobs.map(|n| n as usize),
         resume: a.resume,
-        shard: a.shard,
+        shard: shard(a.shard)?,
         outputs: outputs(&a.write),
         trust: trust(a.trust),
     };
     jobs::batch::batch_job(&options)
+}
+
+/// `--shard`, `auto` read from this process's environment (before any work).
+fn shard(choice: Option<crate::batch::ShardChoice>) -> Result<Option<crate::batch::Shard>, Error> {
+    choice
+        .map(|c| c.resolve(|name| std::env::var(name).ok()))
+        .transpose()
+        .map_err(|m| Error::Batch(crate::batch::BatchError::Shard(m)))
 }
 
 /// The files a `--write` list selects.

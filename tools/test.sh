@@ -12,4 +12,7 @@ if ! command -v ccx >/dev/null 2>&1 && [ "$(id -u)" = 0 ]; then
     (apt-get update && apt-get install -y calculix-ccx) >/dev/null
 fi
 cargo test --release --locked "$@"
+# The cluster scripts (tools/cluster/) on a single-node Slurm started here;
+# it prints `SKIP slurm test: WHY` where it cannot (not root, no apt).
+tools/cluster/slurm_test.sh
 tools/python_test.sh

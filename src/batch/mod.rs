@@ -20,7 +20,7 @@ pub mod table;
 
 pub use merge::merge_summaries;
 pub use run::{owned_files, run_batch, BatchOptions};
-pub use shard::Shard;
+pub use shard::{Shard, ShardChoice};
 
 use std::path::PathBuf;
 
@@ -54,6 +54,10 @@ pub enum BatchError {
     /// Shard summaries that do not fit together (exit code 2): nothing was written.
     #[error("{0}")]
     Merge(String),
+    /// `--shard auto` found no cluster array, or its variables disagree
+    /// (exit code 2, before any work); the message names the variable.
+    #[error("{0}")]
+    Shard(String),
     /// The worker threads could not be started (exit code 1).
     #[error("cannot start {jobs} worker threads: {message}")]
     Threads {
@@ -69,7 +73,7 @@ impl BatchError {
     /// failed by their input or the disk, 1 for a bug.
     pub fn exit_code(&self) -> i32 {
         match self {
-            BatchError::Table { .. } | BatchError::Merge(_) => 2,
+            BatchError::Table { .. } | BatchError::Merge(_) | BatchError::Shard(_) => 2,
             BatchError::RowsFailed {
                 internal: false, ..
             } => 2,

@@ -43,7 +43,12 @@ pub fn run_batch(options: &BatchOptions) -> Result<String, Error> {
     let table = read_table(&options.table)?;
     // A batch killed earlier may have left staging folders even where every
     // row is now skipped (`--resume`): clear those of dead processes.
-    crate::export::folder::remove_stale_staging(&options.out);
+    // Not in a shard: the other shards may be writing into the same `out`
+    // from other machines (a cluster array on a shared file system), whose
+    // processes this one cannot see, so their staging would look stale.
+    if options.shard.is_none() {
+        crate::export::folder::remove_stale_staging(&options.out);
+    }
     let table_rows = table.rows.len();
     let rows: Vec<TableRow> = table
         .rows
