@@ -47,11 +47,12 @@ fn json(path: &Path) -> Value {
     serde_json::from_str(&std::fs::read_to_string(path).unwrap()).unwrap()
 }
 
-/// A 5-row table of small pairs (the README's batch example's key set).
+/// A 5-row table of small pairs (17 to 21 pinion teeth, module 2 mm).
 fn table(dir: &Path) {
-    let mut t = String::from("name,pair.teeth_pinion,pair.teeth_gear,pair.module,pair.face_width\n");
-    for (i, z1) in [13, 14, 15, 16, 17].iter().enumerate() {
-        t.push_str(&format!("r{},{z1},{},2,8\n", i + 1, z1 + 10));
+    let mut t =
+        String::from("name,pair.teeth_pinion,pair.teeth_gear,pair.module,pair.face_width\n");
+    for (i, z1) in [17, 18, 19, 20, 21].iter().enumerate() {
+        t.push_str(&format!("r{},{z1},{},2,8\n", i + 1, z1 + 15));
     }
     std::fs::write(dir.join("t.csv"), t).unwrap();
 }
@@ -91,7 +92,10 @@ fn a_slurm_array_task_runs_its_shard() {
     assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
     let s = json(&dir.join("out/batch-summary.shard-2-of-3.json"));
     assert_eq!(rows_of(&s), [2, 5]);
-    assert_eq!((s["shard"]["index"].as_u64(), s["shard"]["count"].as_u64()), (Some(2), Some(3)));
+    assert_eq!(
+        (s["shard"]["index"].as_u64(), s["shard"]["count"].as_u64()),
+        (Some(2), Some(3))
+    );
 }
 
 #[test]
@@ -99,7 +103,10 @@ fn a_kubernetes_indexed_job_pod_runs_its_shard() {
     let dir = scratch("kubernetes");
     table(&dir);
     // Index 0 of 2 completions: positions 0, 2, 4, rows 1, 3 and 5.
-    let vars = [("JOB_COMPLETION_INDEX", "0"), ("BEVELFORGE_SHARD_COUNT", "2")];
+    let vars = [
+        ("JOB_COMPLETION_INDEX", "0"),
+        ("BEVELFORGE_SHARD_COUNT", "2"),
+    ];
     let out = run_with(&[&BATCH[..], &["auto"]].concat(), &dir, &vars);
     assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
     let s = json(&dir.join("out/batch-summary.shard-1-of-2.json"));
@@ -117,7 +124,14 @@ fn a_sweep_takes_its_shard_from_the_array() {
         ("SLURM_ARRAY_TASK_MIN", "1"),
         ("SLURM_ARRAY_TASK_MAX", "16"),
     ];
-    let args = ["sweep", file.to_str().unwrap(), "--out", "out", "--shard", "auto"];
+    let args = [
+        "sweep",
+        file.to_str().unwrap(),
+        "--out",
+        "out",
+        "--shard",
+        "auto",
+    ];
     let out = run_with(&args, &dir, &vars);
     assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
     let found: Vec<PathBuf> = common::files_under(&dir.join("out"))
@@ -143,9 +157,15 @@ fn inconsistent_cluster_variables_are_refused_before_any_work() {
     // Each case: the variables, and the words the refusal must hold.
     let cases: &[(&[(&str, &str)], &[&str])] = &[
         (&[], &["SLURM_ARRAY_TASK_ID", "JOB_COMPLETION_INDEX"]),
-        (&[("JOB_COMPLETION_INDEX", "2")], &["BEVELFORGE_SHARD_COUNT"]),
         (
-            &[("JOB_COMPLETION_INDEX", "2"), ("BEVELFORGE_SHARD_COUNT", "2")],
+            &[("JOB_COMPLETION_INDEX", "2")],
+            &["BEVELFORGE_SHARD_COUNT"],
+        ),
+        (
+            &[
+                ("JOB_COMPLETION_INDEX", "2"),
+                ("BEVELFORGE_SHARD_COUNT", "2"),
+            ],
             &["JOB_COMPLETION_INDEX = 2", "0 to 1"],
         ),
         (
@@ -173,9 +193,15 @@ fn inconsistent_cluster_variables_are_refused_before_any_work() {
             let err = stderr(&out);
             assert_eq!(out.status.code(), Some(2), "{vars:?} {args:?}: {err}");
             for word in *words {
-                assert!(err.contains(word), "{vars:?} {args:?}: {err:?} lacks {word:?}");
+                assert!(
+                    err.contains(word),
+                    "{vars:?} {args:?}: {err:?} lacks {word:?}"
+                );
             }
-            assert!(!dir.join("out").exists(), "{vars:?} {args:?} wrote something");
+            assert!(
+                !dir.join("out").exists(),
+                "{vars:?} {args:?} wrote something"
+            );
         }
     }
 }

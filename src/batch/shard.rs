@@ -110,9 +110,9 @@ pub fn shard_from_env(lookup: impl Fn(&str) -> Option<String>) -> Result<Shard, 
     let number = |name: &str| -> Result<Option<usize>, String> {
         get(name)
             .map(|v| {
-                v.trim().parse::<usize>().map_err(|_| {
-                    format!("--shard auto: {name} = {v:?} is not a whole number >= 0")
-                })
+                v.trim()
+                    .parse::<usize>()
+                    .map_err(|_| format!("--shard auto: {name} = {v:?} is not a whole number >= 0"))
             })
             .transpose()
     };
@@ -212,7 +212,9 @@ fn slurm_shard(
     if count == 0 {
         return Err("--shard auto: SLURM_ARRAY_TASK_COUNT = 0; allowed >= 1".into());
     }
-    let offset = id.checked_sub(min).filter(|o| o % step == 0 && o / step < count);
+    let offset = id
+        .checked_sub(min)
+        .filter(|o| o % step == 0 && o / step < count);
     let Some(offset) = offset else {
         return Err(format!(
             "--shard auto: SLURM_ARRAY_TASK_ID = {id} is not one of the array's ids \
@@ -278,7 +280,10 @@ mod tests {
         assert_eq!(full("2"), shard(3, 4));
         assert_eq!(full("3"), shard(4, 4));
         // ID and COUNT alone: a 0-based array.
-        let bare = [("SLURM_ARRAY_TASK_ID", "1"), ("SLURM_ARRAY_TASK_COUNT", "3")];
+        let bare = [
+            ("SLURM_ARRAY_TASK_ID", "1"),
+            ("SLURM_ARRAY_TASK_COUNT", "3"),
+        ];
         assert_eq!(auto(&bare), shard(2, 3));
         // `--array=1-4`, known by MIN and MAX only: task 1 is the first shard.
         let one_based = [
@@ -318,7 +323,10 @@ mod tests {
     fn auto_refuses_inconsistent_variables_by_name() {
         // Each case: the variables, and the words the refusal must hold.
         let cases: &[(&[(&str, &str)], &[&str])] = &[
-            (&[], &["SLURM_ARRAY_TASK_ID", "JOB_COMPLETION_INDEX", "--shard I/N"]),
+            (
+                &[],
+                &["SLURM_ARRAY_TASK_ID", "JOB_COMPLETION_INDEX", "--shard I/N"],
+            ),
             (
                 &[("JOB_COMPLETION_INDEX", "1")],
                 &["JOB_COMPLETION_INDEX = 1", COUNT_VARIABLE],
@@ -341,10 +349,17 @@ mod tests {
             ),
             (
                 &[("SLURM_ARRAY_TASK_ID", "2")],
-                &["SLURM_ARRAY_TASK_ID = 2", "SLURM_ARRAY_TASK_COUNT", "SLURM_ARRAY_TASK_MAX"],
+                &[
+                    "SLURM_ARRAY_TASK_ID = 2",
+                    "SLURM_ARRAY_TASK_COUNT",
+                    "SLURM_ARRAY_TASK_MAX",
+                ],
             ),
             (
-                &[("SLURM_ARRAY_TASK_ID", "4"), ("SLURM_ARRAY_TASK_COUNT", "4")],
+                &[
+                    ("SLURM_ARRAY_TASK_ID", "4"),
+                    ("SLURM_ARRAY_TASK_COUNT", "4"),
+                ],
                 &["SLURM_ARRAY_TASK_ID = 4", "not one of"],
             ),
             // `--array=1,3,7`: three tasks, but MIN..MAX spans seven ids.
@@ -374,14 +389,20 @@ mod tests {
                 &["BEVELFORGE_SHARD_COUNT = 3", "4 tasks"],
             ),
             (
-                &[("SLURM_ARRAY_TASK_ID", "0"), ("SLURM_ARRAY_TASK_COUNT", "-1")],
+                &[
+                    ("SLURM_ARRAY_TASK_ID", "0"),
+                    ("SLURM_ARRAY_TASK_COUNT", "-1"),
+                ],
                 &["SLURM_ARRAY_TASK_COUNT = \"-1\""],
             ),
         ];
         for (vars, words) in cases {
             let message = auto(vars).expect_err(&format!("{vars:?} should be refused"));
             for word in *words {
-                assert!(message.contains(word), "{vars:?}: {message:?} lacks {word:?}");
+                assert!(
+                    message.contains(word),
+                    "{vars:?}: {message:?} lacks {word:?}"
+                );
             }
         }
     }
