@@ -99,7 +99,8 @@ fn gaps(outline: &Outline, x: &V3) -> Option<(f64, f64)> {
 /// by (of gear, drive side, tooth, row): the flank parameter.
 #[derive(Debug, Default)]
 pub struct WarmStart {
-    last: std::collections::HashMap<(bool, bool, u32, usize), f64>,
+    // Looked up, never iterated: the hasher cannot change a result.
+    last: rustc_hash::FxHashMap<(bool, bool, u32, usize), f64>,
 }
 
 /// A row's smallest gap and its flank parameter, if any point of the row can touch.

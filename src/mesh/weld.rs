@@ -6,7 +6,7 @@
 
 use super::Mesh;
 use crate::geom::V3;
-use std::collections::HashMap;
+use rustc_hash::FxHashMap;
 
 /// Points closer than this are one vertex, mm.
 const WELD: f64 = 1e-7;
@@ -15,14 +15,25 @@ const WELD: f64 = 1e-7;
 /// (deterministic for a deterministic soup).
 pub fn weld(soup: &[[V3; 3]]) -> Mesh {
     let cell = 1e-6;
-    let key = |p: &V3| [p.x, p.y, p.z].map(|c| (c / cell).floor() as i64);
-    let mut grid: HashMap<[i64; 3], Vec<u32>> = HashMap::new();
+    let scaled = |p: &V3| [p.x, p.y, p.z].map(|c| c / cell);
+    // The grid is only looked up, never iterated, so its hasher cannot
+    // change the output; Fx is several times cheaper than the default SipHash.
+    let mut grid: FxHashMap<[i64; 3], Vec<u32>> = FxHashMap::default();
     let mut mesh = Mesh::default();
     let mut index_of = |p: &V3, mesh: &mut Mesh| -> u32 {
-        let k = key(p);
-        for dx in -1..=1 {
-            for dy in -1..=1 {
-                for dz in -1..=1 {
+        let s = scaled(p);
+        let k = s.map(|c| c.floor() as i64);
+        // A point within WELD (0.1 cell) of p lies in a neighbouring cell
+        // only along an axis where p is that near the cell's side; the other
+        // neighbours hold no match, so skipping them (0.25 cell of margin for
+        // rounding) finds the same first match in the same order.
+        let near = |c: f64| {
+            let f = c - c.floor();
+            (if f < 0.25 { -1 } else { 0 })..=(if f > 0.75 { 1 } else { 0 })
+        };
+        for dx in near(s[0]) {
+            for dy in near(s[1]) {
+                for dz in near(s[2]) {
                     if let Some(list) = grid.get(&[k[0] + dx, k[1] + dy, k[2] + dz]) {
                         for &i in list {
                             if (mesh.vertices[i as usize] - p).norm() < WELD {
