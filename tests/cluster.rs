@@ -148,6 +148,12 @@ fn a_sweep_takes_its_shard_from_the_array() {
     assert_eq!(points, [16, 32, 48]);
 }
 
+/// Variables (NAME, VALUE), and the words their refusal must hold.
+type Refusal = (
+    &'static [(&'static str, &'static str)],
+    &'static [&'static str],
+);
+
 #[test]
 fn inconsistent_cluster_variables_are_refused_before_any_work() {
     let dir = scratch("refused");
@@ -155,7 +161,7 @@ fn inconsistent_cluster_variables_are_refused_before_any_work() {
     let sweep = repo().join("templates/seed002_sweep.toml");
     let sweep = sweep.to_str().unwrap();
     // Each case: the variables, and the words the refusal must hold.
-    let cases: &[(&[(&str, &str)], &[&str])] = &[
+    let cases: &[Refusal] = &[
         (&[], &["SLURM_ARRAY_TASK_ID", "JOB_COMPLETION_INDEX"]),
         (
             &[("JOB_COMPLETION_INDEX", "2")],

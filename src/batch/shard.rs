@@ -251,6 +251,12 @@ mod tests {
         }
     }
 
+    /// Variables (NAME, VALUE), and the words their refusal must hold.
+    type Refusal = (
+        &'static [(&'static str, &'static str)],
+        &'static [&'static str],
+    );
+
     /// `--shard auto` under `vars` (NAME=VALUE), as the cluster would set them.
     fn auto(vars: &[(&str, &str)]) -> Result<Shard, String> {
         let map: std::collections::HashMap<String, String> = vars
@@ -322,7 +328,7 @@ mod tests {
     #[test]
     fn auto_refuses_inconsistent_variables_by_name() {
         // Each case: the variables, and the words the refusal must hold.
-        let cases: &[(&[(&str, &str)], &[&str])] = &[
+        let cases: &[Refusal] = &[
             (
                 &[],
                 &["SLURM_ARRAY_TASK_ID", "JOB_COMPLETION_INDEX", "--shard I/N"],
