@@ -94,6 +94,28 @@ impl HalfSpace {
     /// u += C p on one grid (nx x ny, row-major by face row), skipping zero
     /// pressures.
     pub fn apply_add(&self, p: &[f64], u: &mut [f64]) {
+        // Most of an LTCA's time is this loop. With AVX it runs four lanes
+        // wide instead of two; the sums are the same bits, as each lane does
+        // the same IEEE multiply and add, in the same order (AVX alone has
+        // no fused multiply-add).
+        #[cfg(target_arch = "x86_64")]
+        if std::arch::is_x86_feature_detected!("avx") {
+            // SAFETY: the CPU has AVX, just checked.
+            return unsafe { self.apply_add_avx(p, u) };
+        }
+        self.apply_add_any(p, u)
+    }
+
+    /// [`HalfSpace::apply_add`] compiled for AVX.
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx")]
+    fn apply_add_avx(&self, p: &[f64], u: &mut [f64]) {
+        self.apply_add_any(p, u)
+    }
+
+    /// [`HalfSpace::apply_add`] for any CPU (inlined into each version).
+    #[inline(always)]
+    fn apply_add_any(&self, p: &[f64], u: &mut [f64]) {
         let (nx, ny) = (self.nx, self.ny);
         let wy = 2 * ny - 1;
         for i2 in 0..nx {
