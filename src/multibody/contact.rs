@@ -237,26 +237,51 @@ impl ContactTable {
 
     /// Gap and its derivative in roll (rad/rad) of `side` (0 drive, 1 coast), `row` at roll `phi`.
     fn gap_at(&self, side: usize, row: usize, phi: f64) -> (f64, f64) {
+        match self.roll_at(phi) {
+            Some(at) => self.gap_with(side, row, &at),
+            None => (f64::INFINITY, 0.0),
+        }
+    }
+
+    /// Where roll `phi` falls in the table and the cubic Hermite weights
+    /// there, the same for every side and row (so found once per tooth);
+    /// `None` outside the table.
+    fn roll_at(&self, phi: f64) -> Option<RollAt> {
         let u = (phi - self.start) / self.step;
         if !(0.0..(self.nodes - 1) as f64).contains(&u) {
-            return (f64::INFINITY, 0.0);
+            return None;
         }
         let i = u.floor() as usize;
         let f = u - i as f64;
-        let Some((g0, g1, m0, m1)) = self.hermite(side, row, i) else {
+        // Cubic Hermite basis on [0, 1] and its derivative.
+        let (f2, f3) = (f * f, f * f * f);
+        Some(RollAt {
+            interval: i,
+            value: [
+                2.0 * f3 - 3.0 * f2 + 1.0,
+                f3 - 2.0 * f2 + f,
+                -2.0 * f3 + 3.0 * f2,
+                f3 - f2,
+            ],
+            slope: [
+                6.0 * f2 - 6.0 * f,
+                3.0 * f2 - 4.0 * f + 1.0,
+                -6.0 * f2 + 6.0 * f,
+                3.0 * f2 - 2.0 * f,
+            ],
+        })
+    }
+
+    /// [`ContactTable::gap_at`] at a roll found by [`ContactTable::roll_at`].
+    fn gap_with(&self, side: usize, row: usize, at: &RollAt) -> (f64, f64) {
+        let Some((g0, g1, m0, m1)) = self.hermite(side, row, at.interval) else {
             return (f64::INFINITY, 0.0);
         };
-        // Cubic Hermite on [0, 1].
-        let (f2, f3) = (f * f, f * f * f);
-        let v = (2.0 * f3 - 3.0 * f2 + 1.0) * g0
-            + (f3 - 2.0 * f2 + f) * m0
-            + (-2.0 * f3 + 3.0 * f2) * g1
-            + (f3 - f2) * m1;
-        let d = (6.0 * f2 - 6.0 * f) * g0
-            + (3.0 * f2 - 4.0 * f + 1.0) * m0
-            + (-6.0 * f2 + 6.0 * f) * g1
-            + (3.0 * f2 - 2.0 * f) * m1;
-        (v, d / self.step)
+        let [a, b, c, d] = at.value;
+        let v = a * g0 + b * m0 + c * g1 + d * m1;
+        let [a, b, c, d] = at.slope;
+        let dv = a * g0 + b * m0 + c * g1 + d * m1;
+        (v, dv / self.step)
     }
 
     /// Node interval and fraction of roll `phi`, clamped to the table.
@@ -322,6 +347,15 @@ impl ContactTable {
             phi += self.pitch;
         }
     }
+}
+
+/// A roll's node interval in a [`ContactTable`] and the cubic Hermite
+/// weights of (g0, m0, g1, m1) for the gap and its slope there.
+#[derive(Debug, Clone, Copy)]
+struct RollAt {
+    interval: usize,
+    value: [f64; 4],
+    slope: [f64; 4],
 }
 
 /// The contact state at one instant.
@@ -444,6 +478,7 @@ impl Contact<'_> {
             // (found once per tooth, when a row first needs it).
             let mut interval = None;
             let mut at = || *interval.get_or_insert_with(|| t.interval(phi));
+            let roll = t.roll_at(phi);
             // Energy needs every spring; otherwise skip a side that cannot touch.
             let reach = [
                 detail || lag + slack > t.floor_at(0, phi),
@@ -455,7 +490,8 @@ impl Contact<'_> {
                     if !reaches {
                         continue;
                     }
-                    let (g, dg) = t.gap_at(side, row, phi);
+                    let Some(roll) = &roll else { continue };
+                    let (g, dg) = t.gap_with(side, row, roll);
                     if !g.is_finite() {
                         continue;
                     }
