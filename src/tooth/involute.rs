@@ -21,14 +21,26 @@ use crate::geom::V3;
 pub struct SphericalInvolute {
     /// Base cone half angle db, rad.
     pub base_angle: f64,
+    /// (sin db, cos db), kept: the contact analyses evaluate flank points
+    /// millions of times, and this is one of the three sine-cosine pairs
+    /// of each (the same bits as computing it every time).
+    base_sin_cos: (f64, f64),
 }
 
 impl SphericalInvolute {
+    /// The involute of base cone half angle `base_angle` (db, rad).
+    pub fn new(base_angle: f64) -> SphericalInvolute {
+        SphericalInvolute {
+            base_angle,
+            base_sin_cos: base_angle.sin_cos(),
+        }
+    }
+
     /// [`SphericalInvolute::point`] turned by `turn` (rad) about +Z: the
     /// point is R_z(t) (cos psi sin db, -sin psi, cos psi cos db) with
     /// t = psi / sin db, so the turn just adds to t.
     pub fn point_turned(&self, psi: f64, turn: f64) -> V3 {
-        let (sb, cb) = self.base_angle.sin_cos();
+        let (sb, cb) = self.base_sin_cos;
         let (st, ct) = (psi / sb + turn).sin_cos();
         let (sp, cp) = psi.sin_cos();
         let (a, b) = (cp * sb, -sp);
@@ -37,7 +49,7 @@ impl SphericalInvolute {
 
     /// Point on the unit sphere after rolling the arc `psi` (rad, >= 0).
     pub fn point(&self, psi: f64) -> V3 {
-        let (sb, cb) = self.base_angle.sin_cos();
+        let (sb, cb) = self.base_sin_cos;
         let t = psi / sb;
         let (st, ct) = t.sin_cos();
         let (sp, cp) = psi.sin_cos();
@@ -46,7 +58,7 @@ impl SphericalInvolute {
 
     /// d point / d psi.
     pub fn tangent(&self, psi: f64) -> V3 {
-        let (sb, cb) = self.base_angle.sin_cos();
+        let (sb, cb) = self.base_sin_cos;
         let t = psi / sb;
         let (st, ct) = t.sin_cos();
         let (sp, cp) = psi.sin_cos();
@@ -83,7 +95,7 @@ mod tests {
 
     #[test]
     fn starts_on_the_base_circle() {
-        let inv = SphericalInvolute { base_angle: 0.4 };
+        let inv = SphericalInvolute::new(0.4);
         let p = inv.point(0.0);
         assert!((polar(&p) - 0.4).abs() < 1e-15);
         assert!(azimuth(&p).abs() < 1e-15);
@@ -93,7 +105,7 @@ mod tests {
     fn polar_and_azimuth_follow_closed_forms() {
         // cos g = cos psi cos db and az = eta(g) (ref sec. 2), checked on the
         // parametric point.
-        let inv = SphericalInvolute { base_angle: 0.35 };
+        let inv = SphericalInvolute::new(0.35);
         for psi in [0.05, 0.2, 0.45, 0.7] {
             let p = inv.point(psi);
             assert!((p.norm() - 1.0).abs() < 1e-15);
@@ -109,7 +121,7 @@ mod tests {
         // base radius sin db approaches the planar one: azimuth eta -> inv(a)
         // = tan a - a with cos a = (base radius)/(radius) (ref sec. 2).
         let db: f64 = 1e-4;
-        let inv = SphericalInvolute { base_angle: db };
+        let inv = SphericalInvolute::new(db);
         let a: f64 = 0.5; // pressure angle at the point
         let g = (db.sin() / a.cos()).asin(); // radius sin g = sin db / cos a
         let planar = a.tan() - a;
@@ -122,7 +134,7 @@ mod tests {
 
     #[test]
     fn a_turned_point_is_the_point_rotated() {
-        let inv = SphericalInvolute { base_angle: 0.45 };
+        let inv = SphericalInvolute::new(0.45);
         for (psi, turn) in [(0.1, -0.3), (0.6, 0.2)] {
             let p = crate::geom::rotate_z(&inv.point(psi), turn);
             assert!((inv.point_turned(psi, turn) - p).norm() < 1e-15);
@@ -131,7 +143,7 @@ mod tests {
 
     #[test]
     fn tangent_matches_finite_difference() {
-        let inv = SphericalInvolute { base_angle: 0.6 };
+        let inv = SphericalInvolute::new(0.6);
         let h = 1e-6;
         let fd = (inv.point(0.3 + h) - inv.point(0.3 - h)) / (2.0 * h);
         assert!((fd - inv.tangent(0.3)).norm() < 1e-9);
@@ -141,9 +153,7 @@ mod tests {
     fn hand_value_of_eta() {
         // db = 30 deg, g = 40 deg: psi = acos(cos 40 / cos 30) = 0.485264 rad,
         // eta = psi / 0.5 - atan(tan psi / 0.5) = 0.970528 - 0.811985 = 0.158542.
-        let inv = SphericalInvolute {
-            base_angle: 30f64.to_radians(),
-        };
+        let inv = SphericalInvolute::new(30f64.to_radians());
         assert!((inv.eta(40f64.to_radians()) - 0.158542).abs() < 1e-6);
     }
 }

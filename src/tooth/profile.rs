@@ -140,9 +140,7 @@ impl ToothProfile {
         let delta = member.pitch_angle;
         let re = pair.outer_cone_distance;
         let alpha = pair.pressure_angle;
-        let inv = SphericalInvolute {
-            base_angle: member.base_angle,
-        };
+        let inv = SphericalInvolute::new(member.base_angle);
         // Half thickness angle at the outer pitch circle: s / (2 Re sin d).
         let h0 = member.circular_thickness / (2.0 * re * delta.sin());
         let involute = FlankCurve::Involute {
@@ -380,9 +378,7 @@ fn crown_involute_flank(
     let k = motion.crown_axis(phi_ref);
     let e1 = motion.pitch_line(phi_ref);
     let e2 = k.cross(&e1);
-    let inv = SphericalInvolute {
-        base_angle: FRAC_PI_2 - alpha,
-    };
+    let inv = SphericalInvolute::new(FRAC_PI_2 - alpha);
     let offset = -azimuth(&inv.point(FRAC_PI_2));
     let candidate = |hand: f64| ToolFlank::CrownInvolute {
         inv,
