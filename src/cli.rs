@@ -620,6 +620,7 @@ fn check_outputs(command: &Command) -> Result<(), Error> {
         Command::Simulate(a) => Some(("--out", &a.out)),
         Command::Ltca(a) => Some(("--out", &a.out)),
         Command::Check(a) => Some(("--out", &a.out)),
+        Command::Fe(a) => Some(("--out", &a.out)),
         Command::Explain(a) => a.drawing.as_ref().map(|o| ("--drawing", o)),
         _ => None,
     };

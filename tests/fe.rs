@@ -157,6 +157,22 @@ fn missing_solver_is_exit_2_with_the_install_hint() {
     assert_eq!(out.status.code(), Some(2), "{err}");
     assert!(err.contains("apt-get install calculix-ccx"), "{err}");
     assert!(files_under(&dir.join("out")).is_empty());
+    // An --out no folder can go into (a file is in the way) is refused
+    // first, as every job's: before the solver is even looked for.
+    std::fs::write(dir.join("afile"), "").unwrap();
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_bevelforge"))
+        .args(["fe", "g.toml", "--out", "afile"])
+        .env("CCX", "/nonexistent/ccx")
+        .current_dir(&dir)
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(2), "{err}");
+    assert!(
+        err.contains("--out afile") && !err.contains("calculix"),
+        "{err}"
+    );
+    assert_eq!(std::fs::read(dir.join("afile")).unwrap(), b"");
     // A bad option is refused naming it, also before the solver is looked for.
     let out = bevelforge(&["fe", "g.toml", "--out", "out", "--mesh", "huge"], &dir);
     let err = String::from_utf8_lossy(&out.stderr);

@@ -65,6 +65,13 @@ pub fn parse(text: &str) -> Result<Vec<DatBlock>, FeError> {
                 Ok(n) if n > 0 => {
                     let vals: Result<Vec<f64>, _> = it.map(|v| v.parse::<f64>()).collect();
                     let vals = vals.map_err(|_| bad(i, format!("not numbers: `{t}`")))?;
+                    // NaN or Inf: the solver's solution diverged.
+                    if vals.iter().any(|v| !v.is_finite()) {
+                        return Err(bad(
+                            i,
+                            format!("not finite numbers (the solver's solution diverged): `{t}`"),
+                        ));
+                    }
                     b.rows.push((n - 1, vals));
                 }
                 // Another kind of block (a header we do not read): close.
@@ -135,7 +142,9 @@ pub fn contact_totals(text: &str) -> Option<ContactTotals> {
 pub fn contact_totals_series(text: &str) -> Vec<(f64, ContactTotals)> {
     let numbers = |l: &str| -> Option<Vec<f64>> {
         l.split_whitespace()
-            .map(|v| v.parse::<f64>().ok())
+            // A NaN or Inf (a diverged solve) is not a number here: the
+            // block is then missing and the reader says so.
+            .map(|v| v.parse::<f64>().ok().filter(|x| x.is_finite()))
             .collect()
     };
     let mut out = Vec::new();
@@ -242,6 +251,14 @@ mod tests {
        684  1.0E+00 -2.0E+00  3.0E+00
        685  0.0E+00  0.0E+00 -5.0E-02
 ";
+
+    /// A diverged solve prints NaN: a clear error naming the line.
+    #[test]
+    fn refuses_nan_from_a_diverged_solve() {
+        let bad = SNIPPET.replace("-9.604161E-01", "NaN");
+        let e = parse(&bad).unwrap_err().to_string();
+        assert!(e.contains("line 4") && e.contains("diverged"), "{e}");
+    }
 
     #[test]
     fn reads_blocks_by_step_end() {

@@ -69,8 +69,18 @@ fn field(s: &str, from: usize, len: usize, line: usize) -> Result<f64, FeError> 
         .get(from..(from + len).min(s.len()))
         .ok_or_else(|| bad(line, "line too short"))?
         .trim();
-    t.parse::<f64>()
-        .map_err(|_| bad(line, &format!("not a number: `{t}`")))
+    let v = t
+        .parse::<f64>()
+        .map_err(|_| bad(line, &format!("not a number: `{t}`")))?;
+    // ccx writes NaN or Inf where its solution diverged: refuse it here,
+    // so no result (and no ordering of results) is ever made of it.
+    if !v.is_finite() {
+        return Err(bad(
+            line,
+            &format!("`{t}` is not a finite number (the solver's solution diverged)"),
+        ));
+    }
+    Ok(v)
 }
 
 fn node_number(s: &str, line: usize) -> Result<usize, FeError> {
@@ -233,5 +243,16 @@ mod tests {
         let bad = SNIPPET.replace("-1.32549E-03", "-1.3x549E-03");
         let e = parse(&bad).unwrap_err().to_string();
         assert!(e.contains("line 13") && e.contains("not a number"), "{e}");
+    }
+
+    /// A diverged solve (ccx writes `NaN` in the fixed-width field) is a
+    /// clear error naming the line, not a value.
+    #[test]
+    fn refuses_nan_from_a_diverged_solve() {
+        for v in ["         NaN", "        -nan", "         inf"] {
+            let bad = SNIPPET.replace("-1.32549E-03", v);
+            let e = parse(&bad).unwrap_err().to_string();
+            assert!(e.contains("line 13") && e.contains("diverged"), "{v}: {e}");
+        }
     }
 }

@@ -3,9 +3,10 @@
 //! pure: [`mesh`] builds structured C3D20R hexahedral meshes from parameter
 //! maps, [`inp`] writes the input deck as text, [`frd`] and [`dat`] read the
 //! solver's result text into typed values, [`cases`] holds the models with
-//! closed-form answers the pipeline is checked against. Running `ccx` in a
-//! scratch folder and writing the outputs are the job layer's work
-//! (`jobs::ccx`, `jobs::fe`).
+//! closed-form answers the pipeline is checked against, [`study`] sets a
+//! run up and assembles its report, [`report`], [`plot`] and [`vtu`] make
+//! the output files' bytes. Running `ccx` in a scratch folder and writing
+//! the files are the job layer's work (`jobs::ccx`, `jobs::fe`).
 //!
 //! Units: mm, N, MPa, rad.
 
@@ -17,8 +18,12 @@ pub mod gear;
 pub mod inp;
 pub mod mesh;
 pub mod pair;
+pub mod plot;
 pub mod post;
+pub mod report;
 pub mod results;
+pub mod study;
+pub mod vtu;
 
 /// Why an FE run could not be done.
 #[derive(Debug, thiserror::Error)]

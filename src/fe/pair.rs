@@ -121,9 +121,7 @@ fn teeth_near_mesh(
     let centre = V3::new(d.sin(), 0.0, d.cos()) * tooth.ends.along(d, 0.5);
     let z = tooth.teeth as i64;
     let f = |k: i64| (to_world(&rotate_z(&centre, k as f64 * tooth.pitch())) - target).norm();
-    let best = (0..z)
-        .min_by(|&a, &b| f(a).partial_cmp(&f(b)).unwrap())
-        .unwrap_or(0);
+    let best = (0..z).min_by(|&a, &b| f(a).total_cmp(&f(b))).unwrap_or(0);
     // For even n the extra tooth goes to the nearer neighbour's side.
     let lo = if n.is_multiple_of(2) && f(best + 1) < f(best - 1) {
         best - (n as i64 - 2) / 2

@@ -97,7 +97,7 @@ pub fn principal(s: &[f64]) -> [f64; 3] {
         mean + r * (t - tau).cos(),
         mean + r * (t + tau).cos(),
     ];
-    p.sort_by(|x, y| y.partial_cmp(x).unwrap());
+    p.sort_by(|x, y| y.total_cmp(x));
     p
 }
 

@@ -222,7 +222,7 @@ pub fn read_position(
         .fold(0.0, f64::max);
     let peak = pinion_flank
         .iter()
-        .max_by(|a, b| p_at(a.node).partial_cmp(&p_at(b.node)).unwrap())
+        .max_by(|a, b| p_at(a.node).total_cmp(&p_at(b.node)))
         .ok_or_else(|| missing("pinion flank node"))?;
     // Paths: per (tooth, flank) with any pressure, the largest over the
     // profile at each row t.
