@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from typing import Any, Dict, Tuple
+
 
 class InputError(ValueError):
     """Bad input: the same refusal the command line gives with exit code 2.
@@ -22,7 +24,7 @@ class InputError(ValueError):
         self.allowed = allowed
         self.message = message
 
-    def __reduce__(self):  # picklable, for multiprocessing users
+    def __reduce__(self) -> Tuple[Any, ...]:  # picklable, for multiprocessing users
         return (type(self), (self.key, self.value, self.allowed, self.message))
 
 
@@ -36,9 +38,9 @@ class SimulationStopped(InputError):
             and state.
     """
 
-    def __init__(self, message: str, result: dict) -> None:
+    def __init__(self, message: str, result: Dict[str, Any]) -> None:
         super().__init__("simulation", "", "settings the integrator can follow", message)
         self.result = result
 
-    def __reduce__(self):
+    def __reduce__(self) -> Tuple[Any, ...]:
         return (type(self), (self.message, self.result))

@@ -15,5 +15,7 @@ for pair in bevelforge.batch(rows):
         continue
     mesh = pair.gear.mesh(tolerance=0.02)
     tm = trimesh.Trimesh(mesh.vertices, mesh.faces)
+    volume: float = tm.volume
+    exact: float = pair.gear.mass_properties["volume"]
     print(f"{pair.name}: {len(mesh.faces)} triangles, watertight {tm.is_watertight}, "
-          f"volume {tm.volume:.1f} mm^3, exact {pair.gear.mass_properties['volume']:.1f} mm^3")
+          f"volume {volume:.1f} mm^3, exact {exact:.1f} mm^3")

@@ -54,6 +54,11 @@ fn spec_fields(e: &SpecError) -> (String, String, String) {
                 .unwrap_or_else(|| "a known key (bevelforge.keys())".into()),
         ),
         SpecError::Missing { key } => (key.clone(), String::new(), "a value".into()),
+        // A refused combination: the first key it names.
+        SpecError::Inconsistent { keys, message } => {
+            let first = keys.split(',').next().unwrap_or_default().trim();
+            (first.to_string(), String::new(), message.clone())
+        }
         _ => (String::new(), String::new(), String::new()),
     }
 }
@@ -317,6 +322,20 @@ fn simulate_files<'py>(
     Ok((files_to_py(py, outputs.files), text, complete))
 }
 
+/// A parameter file's text, read as the command line reads it (one bounded
+/// reader for every input; refusals name the file).
+#[pyfunction]
+fn read_input(py: Python<'_>, path: PathBuf) -> PyResult<String> {
+    py.detach(|| generate::read_text(&path))
+        .map_err(|e| to_py(py, e))
+}
+
+/// Whether a parameter file's text sets the top-level key `key`.
+#[pyfunction]
+fn has_key(text: &str, key: &str) -> bool {
+    has_section(text, key)
+}
+
 /// Whether a parameter file's text has the table `[section]`.
 #[pyfunction]
 fn has_section(text: &str, section: &str) -> bool {
@@ -449,6 +468,25 @@ impl NativePair {
     fn mass_json(&self, member: usize) -> PyResult<String> {
         let m = member_index(member)?;
         Ok(serde_json::to_string(&self.result.members[m].mass).expect("mass serialises"))
+    }
+
+    /// Where the gear sits in the pair frame (the pinion's frame, the frame
+    /// of `pair.step`): the 4x4 homogeneous matrix, row-major, mm; the same
+    /// numbers as report.json's `gear_placement_in_pair_frame`.
+    fn gear_placement(&self) -> Vec<f64> {
+        let m = generate::gear_placement(&self.result.design);
+        // cgmath stores columns: m[j][i] is row i, column j.
+        (0..16).map(|k| m[k % 4][k / 4]).collect()
+    }
+
+    /// One member's dimensioned axial-section drawing (`pinion.svg` or
+    /// `gear.svg` as `generate` writes it).
+    fn drawing_svg(&self, py: Python<'_>, member: usize) -> PyResult<String> {
+        let m = member_index(member)?;
+        let r = &self.result;
+        let model = &r.members[m].model;
+        let md = r.design.member(model.member);
+        Ok(py.detach(|| bevelforge::drawing::member_svg(&r.design, md, model, &r.spec.name)))
     }
 
     /// The member's name, `pinion` or `gear`.
@@ -594,5 +632,7 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(ltca_files, m)?)?;
     m.add_function(wrap_pyfunction!(simulate_files, m)?)?;
     m.add_function(wrap_pyfunction!(has_section, m)?)?;
+    m.add_function(wrap_pyfunction!(has_key, m)?)?;
+    m.add_function(wrap_pyfunction!(read_input, m)?)?;
     Ok(())
 }

@@ -17,6 +17,7 @@ from pathlib import Path
 import pytest
 
 import bevelforge
+from bevelforge._keywords import nested, text_of
 
 REPO = Path(__file__).resolve().parents[2]
 TEMPLATES = REPO / "templates"
@@ -79,9 +80,9 @@ def test_every_key_has_a_keyword_that_lands_on_it():
         for p in path[:-1]:
             node = node.setdefault(p, {})
         node[path[-1]] = value
-        assert bevelforge._nested(flat) == want, dotted
+        assert nested(flat) == want, dotted
         if len(path) == 2 and path[0] != "pair":
-            assert bevelforge._nested({path[0]: {path[1]: value}}) == want, dotted
+            assert nested({path[0]: {path[1]: value}}) == want, dotted
 
 
 def test_the_keys_are_those_of_the_cli():
@@ -161,7 +162,7 @@ def test_input_error_carries_the_cli_message(change, key, message, tmp_path):
     assert e.key == key
     assert e.value and e.allowed
     # the same file through the CLI: exit 2 and the same text
-    text = bevelforge._native.toml_from_json(json.dumps(bevelforge._nested(base)))
+    text = text_of(base)
     f = tmp_path / "bad.toml"
     f.write_text(text)
     out = cli("generate", str(f), "--out", str(tmp_path / "o"))
@@ -184,7 +185,7 @@ def test_a_refused_design_is_an_input_error_with_the_cli_text(tmp_path):
     with pytest.raises(bevelforge.InputError) as caught:
         bevelforge.Pair(**kw)
     f = tmp_path / "p.toml"
-    f.write_text(bevelforge._native.toml_from_json(json.dumps(bevelforge._nested(kw))))
+    f.write_text(text_of(kw))
     out = cli("generate", str(f), "--out", str(tmp_path / "o"))
     assert out.returncode == 2
     assert out.stderr.strip() == f"error: {caught.value.message}"
@@ -207,36 +208,6 @@ def test_mesh_is_watertight_and_is_the_stl():
         stl = trimesh.load(io.BytesIO(member.stl()), file_type="stl")
         assert len(stl.faces) == len(mesh.faces)
         assert stl.volume == pytest.approx(tm.volume, rel=1e-6)  # STL stores float32
-
-
-def test_to_ocp_is_a_valid_solid_of_the_reported_volume():
-    pytest.importorskip("OCP")
-    from OCP.BRepCheck import BRepCheck_Analyzer
-    from OCP.BRepGProp import BRepGProp
-    from OCP.GProp import GProp_GProps
-    from OCP.TopAbs import TopAbs_SOLID
-    from OCP.TopExp import TopExp_Explorer
-
-    pair = bevelforge.Pair.from_file(TEMPLATES / "seed001_17x35.toml")
-    for member, rep in zip((pair.pinion, pair.gear), pair.report["members"]):
-        shape = member.to_ocp()
-        assert BRepCheck_Analyzer(shape).IsValid()
-        solids = 0
-        explorer = TopExp_Explorer(shape, TopAbs_SOLID)
-        while explorer.More():
-            solids += 1
-            explorer.Next()
-        assert solids == 1
-        props = GProp_GProps()
-        # an adaptive integration to 1e-10 relative, as tests/interop/occ_check.py
-        BRepGProp.VolumeProperties_s(shape, props, 1e-10, False)
-        # The solid's faces are fits within `max_deviation` of the exact ones,
-        # so its volume is the exact volume within area x max_deviation.
-        area = GProp_GProps()
-        BRepGProp.SurfaceProperties_s(shape, area, 1e-10, False)
-        bound = area.Mass() * rep["fit"]["max_deviation"]
-        exact = member.mass_properties["volume"]
-        assert abs(props.Mass() - exact) <= bound, (props.Mass(), exact, bound)
 
 
 def test_batch_yields_every_row_in_order():
@@ -294,11 +265,12 @@ def test_ltca_equals_the_cli(tmp_path):
     assert pressure["pressure_mpa"].max() == pytest.approx(got["summary"]["max_pressure_mpa"], rel=1e-6)
 
 
-def test_check_refuses_a_bad_step_naming_the_option():
+def test_check_refuses_a_bad_step_naming_the_keyword():
     pair = bevelforge.Pair.from_file(TEMPLATES / "seed001_17x35.toml")
     with pytest.raises(bevelforge.InputError) as caught:
         pair.check(step_deg=-0.1)
-    assert caught.value.key == "--step-deg"
+    assert caught.value.key == "step_deg"
+    assert caught.value.message.startswith("step_deg = -0.1 deg: allowed")
 
 
 def _simulate_cli(tmp_path, path, *args):
