@@ -5,7 +5,7 @@
 #   target/b3d-venv  build123d 0.13.0 (cadquery-ocp 8.0): the OpenCascade,
 #                    build123d and typing tests (test_cad.py, test_typing.py)
 # Both venvs are made from PyPI on first use (tools/ensure_venv.sh; about
-# 12 minutes each on a loaded 2-core machine). One abi3 wheel is built
+# 12 minutes, both made at once, on a loaded 2-core machine). One abi3 wheel is built
 # (tools/build_wheel.sh) and installed into both.
 #
 #   tools/python_test.sh            # called by tools/test.sh
@@ -13,8 +13,17 @@
 set -euo pipefail
 REPO="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$REPO"
-CQ="$(tools/ensure_venv.sh cq | tail -n 1)"
-B3D="$(tools/ensure_venv.sh b3d | tail -n 1)"
+# The two venvs are made side by side (pip is mostly waiting on downloads).
+LOGS="$(mktemp -d)"
+trap 'rm -rf "$LOGS"' EXIT
+tools/ensure_venv.sh cq >"$LOGS/cq" &
+cq_pid=$!
+tools/ensure_venv.sh b3d >"$LOGS/b3d" &
+b3d_pid=$!
+wait "$cq_pid"
+wait "$b3d_pid"
+CQ="$(tail -n 1 "$LOGS/cq")"
+B3D="$(tail -n 1 "$LOGS/b3d")"
 WHEEL="$(PYTHON="$CQ" tools/build_wheel.sh | tail -n 1)"
 for PY in "$CQ" "$B3D"; do
   start=$SECONDS

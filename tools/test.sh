@@ -2,8 +2,8 @@
 # Every test of bevelforge, from a fresh clone: cargo fetches the crates, and
 # the OpenCascade interop test (tests/interop.rs) creates its Python venv
 # (cadquery-ocp, trimesh) through tools/ensure_venv.sh on first use; then the
-# Python package is built into that venv and its pytest suite runs
-# (tools/python_test.sh).
+# Python package's wheel is built and its pytest suite runs in two venvs of
+# its own (cadquery 2.8, build123d 0.13; tools/python_test.sh).
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 # The FE tests (tests/fe.rs) run CalculiX; CI (Debian, root) installs it
