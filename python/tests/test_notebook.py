@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import copy
 import math
+import multiprocessing
 import pickle
 import threading
 import time
@@ -75,7 +76,9 @@ def test_process_pool_over_four_pairs_equals_serial():
     pairs = [bevelforge.Pair(teeth=(z, 2 * z), module=2.0, face_width=8.0, name=f"z{z}")
              for z in (14, 15, 16, 17)]
     serial = [outputs(p) for p in pairs]
-    with ProcessPoolExecutor(max_workers=2) as pool:
+    # spawn: a forked child inherits rayon's pool without its threads and
+    # hangs on the first parallel build (forkserver works too).
+    with ProcessPoolExecutor(max_workers=2, mp_context=multiprocessing.get_context("spawn")) as pool:
         parallel = list(pool.map(_build, pairs))
     assert parallel == serial
 
