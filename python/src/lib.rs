@@ -413,7 +413,7 @@ impl NativePair {
         let mesh = self.mesh_at(py, m, tolerance)?;
         let bytes = py.detach(|| {
             let mesh = mesh.as_ref().unwrap_or(&self.result.members[m].mesh);
-            generate::member_stl_bytes(&self.result.spec, self.member_name(m), mesh, ascii)
+            generate::member_stl_bytes(&self.result.spec, &self.result.members[m], mesh, ascii)
         });
         Ok(PyBytes::new(py, &bytes))
     }

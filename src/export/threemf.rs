@@ -4,8 +4,13 @@
 //! `.../3dmanufacturing/2013/01/3dmodel` pointing at `/3D/3dmodel.model`),
 //! chapter 3 the model (`unit="millimeter"`), chapter 4 the objects (one
 //! `object type="model"` with its `mesh` of `vertices` and `triangles` per
-//! member, triangles counter-clockwise seen from outside, 4.1.4) and the
-//! `build` with one `item` per object.
+//! member, triangles counter-clockwise seen from outside, 4.1.4, each mesh
+//! in its own frame), chapter 5 the materials (one `basematerials` group
+//! with a named `base` and `displaycolor` per member, the object pointing at
+//! its own by `pid`/`pindex`), and the `build` with one `item` per object
+//! whose `transform` (3.3, a 3 x 4 matrix, here a translation) puts it on the
+//! plate. The metadata (4.1.1 of 1.3's well-known names) carries the title,
+//! the designer and the application.
 //!
 //! The archive is deterministic: fixed entry order, fixed time stamps (the
 //! DOS epoch, 1980-01-01) and deflate at a fixed level, so the same meshes
@@ -65,12 +70,24 @@ fn escape(s: &str) -> String {
         .replace('\'', "&apos;")
 }
 
-/// The model part: one object per (name, mesh), every one placed by the build
-/// as it is (the meshes already carry their plate positions, mm).
-pub fn model_xml(title: &str, objects: &[(&str, &Mesh)]) -> String {
+/// One object of the model: a mesh in its own frame, its colour and where
+/// the build puts it.
+pub struct Object<'a> {
+    /// The object's (and its material's) name.
+    pub name: &'a str,
+    /// The mesh, mm, in the object's own frame.
+    pub mesh: &'a Mesh,
+    /// Display colour, sRGB bytes.
+    pub rgb: [u8; 3],
+    /// The build item's translation onto the plate, mm.
+    pub at: [f64; 3],
+}
+
+/// The model part: the objects, their materials and the build placing them.
+pub fn model_xml(title: &str, objects: &[Object<'_>]) -> String {
     let size: usize = objects
         .iter()
-        .map(|(_, m)| 60 * m.vertices.len() + 50 * m.triangles.len())
+        .map(|o| 60 * o.mesh.vertices.len() + 50 * o.mesh.triangles.len())
         .sum();
     let mut s = String::with_capacity(size + 1024);
     s.push_str("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
@@ -79,18 +96,31 @@ pub fn model_xml(title: &str, objects: &[(&str, &Mesh)]) -> String {
         "<model unit=\"millimeter\" xml:lang=\"en-US\" xmlns=\"{CORE_NS}\">"
     );
     let _ = writeln!(s, " <metadata name=\"Title\">{}</metadata>", escape(title));
+    let _ = writeln!(s, " <metadata name=\"Designer\">bevelforge</metadata>");
     let _ = writeln!(
         s,
         " <metadata name=\"Application\">bevelforge {}</metadata>",
         env!("CARGO_PKG_VERSION")
     );
     s.push_str(" <resources>\n");
-    for (k, (name, mesh)) in objects.iter().enumerate() {
+    // The material group takes id 1, the objects 2, 3, ...
+    s.push_str("  <basematerials id=\"1\">\n");
+    for o in objects {
+        let [r, g, b] = o.rgb;
         let _ = writeln!(
             s,
-            "  <object id=\"{}\" type=\"model\" name=\"{}\">",
-            k + 1,
-            escape(name)
+            "   <base name=\"{}\" displaycolor=\"#{r:02X}{g:02X}{b:02X}FF\"/>",
+            escape(o.name)
+        );
+    }
+    s.push_str("  </basematerials>\n");
+    for (k, o) in objects.iter().enumerate() {
+        let mesh = o.mesh;
+        let _ = writeln!(
+            s,
+            "  <object id=\"{}\" type=\"model\" name=\"{}\" pid=\"1\" pindex=\"{k}\">",
+            k + 2,
+            escape(o.name)
         );
         s.push_str("   <mesh>\n    <vertices>\n");
         for v in &mesh.vertices {
@@ -109,15 +139,24 @@ pub fn model_xml(title: &str, objects: &[(&str, &Mesh)]) -> String {
         s.push_str("    </triangles>\n   </mesh>\n  </object>\n");
     }
     s.push_str(" </resources>\n <build>\n");
-    for k in 0..objects.len() {
-        let _ = writeln!(s, "  <item objectid=\"{}\"/>", k + 1);
+    for (k, o) in objects.iter().enumerate() {
+        let _ = write!(
+            s,
+            "  <item objectid=\"{}\" transform=\"1 0 0 0 1 0 0 0 1",
+            k + 2
+        );
+        for x in o.at {
+            s.push(' ');
+            number(&mut s, x);
+        }
+        s.push_str("\"/>\n");
     }
     s.push_str(" </build>\n</model>\n");
     s
 }
 
 /// The 3MF package (zip bytes) of `objects`, named by `title`.
-pub fn package(title: &str, objects: &[(&str, &Mesh)]) -> Vec<u8> {
+pub fn package(title: &str, objects: &[Object<'_>]) -> Vec<u8> {
     let model = model_xml(title, objects);
     let mut zip = zip::ZipWriter::new(std::io::Cursor::new(Vec::new()));
     let options = zip::write::SimpleFileOptions::default()

@@ -37,6 +37,8 @@ pub struct MemberResult {
     pub mass: MassProperties,
     /// The STL mesh.
     pub mesh: Mesh,
+    /// Its print pose: the planar face it is printed on, chosen by support.
+    pub print: orient::PrintPose,
 }
 
 /// A built pair.
@@ -59,6 +61,7 @@ pub fn build_pair(spec: &PairSpec) -> Result<PairResult, Error> {
 pub fn build_pair_trusting(spec: &PairSpec, trust: Trust) -> Result<PairResult, Error> {
     let design = design_spec(spec, trust)?;
     let [pm, gm] = pair_models(&design, spec)?;
+    check_print_faces(spec, [&pm, &gm])?;
     let density = member_densities(spec);
     let build = |model: GearModel, density: f64| -> Result<MemberResult, Error> {
         let brep = if spec.output.exact_edges {
@@ -68,11 +71,15 @@ pub fn build_pair_trusting(spec: &PairSpec, trust: Trust) -> Result<PairResult, 
         };
         let mass = mass_properties(&model, density);
         let mesh = mesh_gear(&model, spec.output.stl_tolerance);
+        let force = spec.output.print_face[model.member as usize].role();
+        let print = orient::choose(&model, &mesh, spec.output.print_overhang.to_degrees(), force)
+            .expect("forced print faces are checked before the build");
         Ok(MemberResult {
             model,
             brep,
             mass,
             mesh,
+            print,
         })
     };
     // The two members share nothing: build them on both cores (the bytes
@@ -83,6 +90,32 @@ pub fn build_pair_trusting(spec: &PairSpec, trust: Trust) -> Result<PairResult, 
         design,
         members: [pinion?, gear?],
     })
+}
+
+/// Refuses, before any geometry is built, a forced print face
+/// (`output.print_face_*`) that the member's blank does not have.
+fn check_print_faces(spec: &PairSpec, models: [&GearModel; 2]) -> Result<(), Error> {
+    for model in models {
+        let k = model.member as usize;
+        let Some(role) = spec.output.print_face[k].role() else {
+            continue;
+        };
+        let faces = orient::rest_faces(model);
+        if !faces.iter().any(|f| f.face == role) {
+            let mut have: Vec<&str> = faces.iter().map(|f| f.face).collect();
+            have.dedup();
+            return Err(Error::Spec(crate::spec::SpecError::OutOfRange {
+                key: format!("output.print_face_{}", model.member.name()),
+                value: role.into(),
+                allowed: format!(
+                    "auto or a planar face of this {}'s blank: {}",
+                    model.member.name(),
+                    have.join(", ")
+                ),
+            }));
+        }
+    }
+    Ok(())
 }
 
 /// Rotation that places the gear in the pair frame: its axis in the XZ plane
@@ -111,6 +144,24 @@ struct MemberReport<'a> {
     stl_triangles: usize,
     stl_volume: f64,
     blank_section: &'a [[f64; 2]],
+    /// The face the member is located by: `hub_end`, or `back_face` without a hub.
+    locating_face: &'static str,
+    /// Mounting distance: apex to the locating face along the axis, mm
+    /// (the `mounting_plane` datum of the STEP files).
+    mounting_distance_mm: f64,
+    /// Apex to the back face along the axis, mm (`mounting_distance` in the
+    /// parameter file's blank keys).
+    apex_to_back_face_mm: f64,
+    /// Crown to back: from the crown (the heel's tip, where face cone meets
+    /// back cone) to the locating face along the axis, mm.
+    crown_to_back_mm: f64,
+    /// Crown to the back face along the axis, mm (equal to `crown_to_back_mm`
+    /// without a hub).
+    crown_to_back_face_mm: f64,
+    /// Apex to crown along the axis, mm.
+    apex_to_crown_mm: f64,
+    /// The print pose: chosen face, its contact and overhang areas, the other candidates.
+    print_pose: &'a orient::PrintPose,
 }
 
 #[derive(Serialize)]
@@ -146,6 +197,15 @@ pub fn report_json(r: &PairResult) -> String {
             stl_triangles: mr.mesh.triangles.len(),
             stl_volume: mr.mesh.volume(),
             blank_section: &mr.model.blank.section,
+            locating_face: mr.model.blank.locating_face(),
+            mounting_distance_mm: mr.model.blank.mounting_distance(),
+            apex_to_back_face_mm: mr.model.blank.back_z,
+            crown_to_back_mm: mr.model.blank.mounting_distance()
+                - r.design.member(mr.model.member).apex_to_crown,
+            crown_to_back_face_mm: mr.model.blank.back_z
+                - r.design.member(mr.model.member).apex_to_crown,
+            apex_to_crown_mm: r.design.member(mr.model.member).apex_to_crown,
+            print_pose: &mr.print,
         })
         .collect();
     let report = Report {
@@ -252,7 +312,7 @@ pub fn output_files_selected(r: &PairResult, outputs: &Outputs) -> Vec<(String, 
             part = Some(p);
         }
         if outputs.stl {
-            let bytes = member_stl_bytes(&r.spec, name, &mr.mesh, r.spec.output.stl_ascii);
+            let bytes = member_stl_bytes(&r.spec, mr, &mr.mesh, r.spec.output.stl_ascii);
             files.push((format!("{name}.stl"), bytes));
         }
         (files, part)
@@ -302,13 +362,15 @@ pub fn member_part(mr: &MemberResult) -> Part21 {
 }
 
 /// A member's STL (binary, or ASCII with `ascii`) from `mesh`, its own or one
-/// at another tolerance, posed as `output.orientation` says.
-pub fn member_stl_bytes(spec: &PairSpec, name: &str, mesh: &Mesh, ascii: bool) -> Vec<u8> {
+/// at another tolerance, posed as `output.orientation` says (print: on the
+/// face `mr`'s print pose chose).
+pub fn member_stl_bytes(spec: &PairSpec, mr: &MemberResult, mesh: &Mesh, ascii: bool) -> Vec<u8> {
+    let name = mr.model.member.name();
     let posed;
     let mesh = match spec.output.orientation {
         Orientation::Cad => mesh,
         Orientation::Print => {
-            posed = orient::print_pose(mesh);
+            posed = orient::posed(mesh, mr.print.face());
             &posed
         }
     };
@@ -360,16 +422,29 @@ fn pair_step_text(r: &PairResult, pinion: Part21, gear: Part21) -> String {
 /// Gap between the two members on the 3MF plate, mm.
 pub const PLATE_GAP: f64 = 10.0;
 
-/// `pair.3mf`: both members posed for print ([`orient::print_pose`]) side by
-/// side on one plate, `PLATE_GAP` apart, every coordinate >= 0.
+/// The members' colours in `pair.3mf`, sRGB: the steel blue of the STEP's
+/// flanks for the pinion, the ochre of its fillets for the gear.
+pub const PLATE_COLOURS: [[u8; 3]; 2] = [[0x73, 0x99, 0xCC], [0xD9, 0xA6, 0x59]];
+
+/// `pair.3mf`: both members posed for print (each on the face its
+/// [`orient::PrintPose`] chose, meshes in their own frame, axis at x = y =
+/// 0) and placed side by side on one plate by their build items,
+/// `PLATE_GAP` apart, every coordinate >= 0.
 fn pair_3mf(r: &PairResult) -> Vec<u8> {
     let [p, g] = &r.members;
-    let (pp, gp) = (orient::print_pose(&p.mesh), orient::print_pose(&g.mesh));
-    let (rp, rg) = (orient::radius(&pp), orient::radius(&gp));
+    let posed = [p, g].map(|m| orient::posed(&m.mesh, m.print.face()));
+    let [rp, rg] = [&posed[0], &posed[1]].map(orient::radius);
     let y = rp.max(rg);
-    let pinion = orient::shifted(&pp, rp, y);
-    let gear = orient::shifted(&gp, 2.0 * rp + PLATE_GAP + rg, y);
-    threemf::package(&r.spec.name, &[("pinion", &pinion), ("gear", &gear)])
+    let at = [[rp, y, 0.0], [2.0 * rp + PLATE_GAP + rg, y, 0.0]];
+    let objects: Vec<threemf::Object> = (0..2)
+        .map(|k| threemf::Object {
+            name: r.members[k].model.member.name(),
+            mesh: &posed[k],
+            rgb: PLATE_COLOURS[k],
+            at: at[k],
+        })
+        .collect();
+    threemf::package(&r.spec.name, &objects)
 }
 
 pub use super::input::{read_input_bytes, read_spec, read_text, MAX_INPUT_BYTES};

@@ -131,6 +131,26 @@ impl BlankSection {
         }
     }
 
+    /// The mounting distance: apex to the locating face along the axis, mm.
+    /// The locating face is the blank's outermost plane on the back side,
+    /// the one a mounting shoulder bears on: the hub end where a hub stands
+    /// out behind the back face, else the back face itself.
+    pub fn mounting_distance(&self) -> f64 {
+        self.section
+            .iter()
+            .map(|p| p[1])
+            .fold(self.back_z, f64::max)
+    }
+
+    /// The locating face's role: `hub_end` or `back_face`.
+    pub fn locating_face(&self) -> &'static str {
+        if self.mounting_distance() > self.back_z {
+            "hub_end"
+        } else {
+            "back_face"
+        }
+    }
+
     /// Volume of the keyway slot: its section's area times the bore length, mm^3.
     pub fn keyway_volume(&self) -> f64 {
         self.keyway_moments().0

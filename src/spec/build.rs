@@ -7,7 +7,7 @@ use super::error::SpecError;
 use super::keys::{self, count_rule, Fallback, Key, Kind, Range, Unit, KEYS, NAME_RULE};
 use super::simulation::MeshStiffness;
 use super::types::{
-    BlankSpec, EndFaces, FileFormats, Keyway, LoadSpec, MaterialSpec, Orientation, OutputSpec,
+    BlankSpec, EndFaces, FileFormats, Keyway, LoadSpec, MaterialSpec, Orientation, OutputSpec, PrintFace,
     PairParams, PairSpec, ProfileKind, StatedValues, ToothSystem,
 };
 
@@ -97,6 +97,8 @@ impl Draft {
                 orientation: Orientation::Cad,
                 exact_edges: true,
                 formats: FileFormats::ALL,
+                print_overhang: 0.0,
+                print_face: [PrintFace::Auto; 2],
             },
             stated: StatedValues::default(),
             simulation: super::simulation::SimulationSpec::placeholder(),

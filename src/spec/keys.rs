@@ -5,7 +5,7 @@
 use super::build::Draft;
 use super::types::{
     BearingMounting, ContactPattern, EndFaces, FileFormats, FileName, LoadUnits, MaterialId,
-    Orientation, ProfileKind, ToothSystem,
+    Orientation, PrintFace, ProfileKind, ToothSystem,
 };
 
 /// One known key.
@@ -461,8 +461,14 @@ pub(crate) static KEYS: &[Key] = &[
         Real { unit: Mm, range: Between(0.0005, 1.0), default: Some(0.01), slot: |d| &mut d.spec.output.stl_tolerance }),
     key("output.stl_ascii", "write ASCII STL instead of binary",
         Flag { default: false, slot: |d| &mut d.spec.output.stl_ascii }),
-    key("output.orientation", "pose of the STL meshes: cad, the member's frame as in the STEP; print, resting on its back plane at z = 0, teeth up (the 3MF is always print)",
+    key("output.orientation", "pose of the STL meshes: cad, the member's frame as in the STEP; print, resting at z = 0 on the planar blank face needing the least support (the 3MF is always print)",
         Choice { names: Orientation::NAMES, default: "cad", set: |d, v| set_choice(&mut d.spec.output.orientation, v) }),
+    key("output.print_overhang_deg", "print pose: facets facing down more steeply than this from the vertical need support",
+        Real { unit: Deg, range: Within(0.0, 90.0), default: Some(45.0), slot: |d| &mut d.spec.output.print_overhang }),
+    key("output.print_face_pinion", "the pinion's face on the print bed: auto (least overhang, ties by largest contact), or back_face, hub_end, web_floor, front_face",
+        Choice { names: PrintFace::NAMES, default: "auto", set: |d, v| set_choice(&mut d.spec.output.print_face[0], v) }),
+    key("output.print_face_gear", "the gear's face on the print bed: auto, back_face, hub_end, web_floor, front_face",
+        Choice { names: PrintFace::NAMES, default: "auto", set: |d, v| set_choice(&mut d.spec.output.print_face[1], v) }),
     key("output.exact_edges", "refine the heel and toe edges to within 5e-8 mm of the exact end faces, so OpenCascade's curve-on-surface check passes; false: only the faces to the fit target (STEP files 25 to 50 % smaller)",
         Flag { default: true, slot: |d| &mut d.spec.output.exact_edges }),
     key("output.formats", "the files generate writes, comma-separated (generate --write overrides it)",

@@ -55,7 +55,7 @@ pub use simulation::{
 };
 pub use types::{
     BearingMounting, BlankSpec, ContactPattern, EndFaces, FeSpec, FileFormats, Keyway, LoadSpec,
-    LoadUnits, MaterialId, MaterialSpec, Orientation, OutputSpec, PairParams, PairSpec,
+    LoadUnits, MaterialId, MaterialSpec, Orientation, OutputSpec, PairParams, PairSpec, PrintFace,
     ProfileKind, StatedValues, ToothSystem,
 };
 

@@ -191,6 +191,9 @@ fn absent_keys_take_their_defaults() {
             orientation: crate::spec::Orientation::Cad,
             exact_edges: true,
             formats: crate::spec::FileFormats::ALL,
+            // 45 deg, the fused-filament rule of thumb (the default).
+            print_overhang: std::f64::consts::FRAC_PI_4,
+            print_face: [crate::spec::PrintFace::Auto; 2],
         }
     );
     assert_eq!(spec.stated, StatedValues::default());

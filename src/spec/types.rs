@@ -206,6 +206,42 @@ pub struct OutputSpec {
     pub exact_edges: bool,
     /// The files `generate` writes (`generate --write` overrides it).
     pub formats: FileFormats,
+    /// Overhang limit of the print pose: facets facing down more steeply
+    /// than this from the vertical need support, rad.
+    pub print_overhang: f64,
+    /// The face each member (pinion, gear) is printed on: chosen by support
+    /// ([`PrintFace::Auto`]) or forced.
+    pub print_face: [PrintFace; 2],
+}
+
+/// The blank face a member is printed on (`output.print_face_pinion`,
+/// `output.print_face_gear`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum PrintFace {
+    /// The planar face needing the least support.
+    Auto,
+    /// The back face (the locating face at the mounting distance).
+    BackFace,
+    /// The hub's end face behind the back face.
+    HubEnd,
+    /// The floor of the web's recess.
+    WebFloor,
+    /// The front (toe-side) face.
+    FrontFace,
+}
+
+impl PrintFace {
+    /// The face's role as the print pose names it; `None` for `Auto`.
+    pub fn role(self) -> Option<&'static str> {
+        match self {
+            PrintFace::Auto => None,
+            PrintFace::BackFace => Some("back_face"),
+            PrintFace::HubEnd => Some("hub_end"),
+            PrintFace::WebFloor => Some("web_floor"),
+            PrintFace::FrontFace => Some("front_face"),
+        }
+    }
 }
 
 /// A choice of output files, by the names `output.formats` and `--write`
@@ -267,7 +303,8 @@ impl FileFormats {
 pub enum Orientation {
     /// The member's own frame: apex at the origin, axis +Z (as in the STEP).
     Cad,
-    /// Resting on its back plane (back face or hub end) at z = 0, teeth up.
+    /// Resting at z = 0 on the planar face that needs the least support
+    /// (or the one `output.print_face_*` forces).
     Print,
 }
 
@@ -590,6 +627,21 @@ impl FileName for Orientation {
         match name {
             "cad" => Some(Self::Cad),
             "print" => Some(Self::Print),
+            _ => None,
+        }
+    }
+}
+
+impl FileName for PrintFace {
+    const NAMES: &'static [&'static str] =
+        &["auto", "back_face", "hub_end", "web_floor", "front_face"];
+    fn from_name(name: &str) -> Option<Self> {
+        match name {
+            "auto" => Some(Self::Auto),
+            "back_face" => Some(Self::BackFace),
+            "hub_end" => Some(Self::HubEnd),
+            "web_floor" => Some(Self::WebFloor),
+            "front_face" => Some(Self::FrontFace),
             _ => None,
         }
     }
