@@ -224,6 +224,12 @@ fn pair_3mf_holds_both_members_on_one_plate() {
         t["warnings"]
     );
     assert_eq!(t["build_items"], 2);
+    assert_eq!(t["metadata"]["Title"], "seed001_17x35");
+    assert_eq!(t["metadata"]["Designer"], "bevelforge");
+    assert!(t["metadata"]["Application"]
+        .as_str()
+        .unwrap()
+        .starts_with("bevelforge "));
     let objects = t["objects"].as_array().unwrap();
     assert_eq!(objects.len(), 2);
     let mut x_ranges = vec![];
@@ -232,6 +238,8 @@ fn pair_3mf_holds_both_members_on_one_plate() {
         .zip([("pinion", 24.0, 12.0), ("gear", 45.0, 25.0)])
     {
         assert_eq!(o["name"], member);
+        assert_eq!(o["material"], member);
+        assert_eq!(o["has_transform"], true, "{member}");
         assert_eq!(o["manifold_and_oriented"], true, "{member}");
         assert_eq!(o["bad_edges"], 0, "{member}");
         let v_step =
@@ -241,9 +249,16 @@ fn pair_3mf_holds_both_members_on_one_plate() {
             "{member}: {} vs STEP {v_step}",
             o["volume"]
         );
-        let bbox: Vec<f64> = o["bbox"].as_array().unwrap().iter().map(f).collect();
+        // The mesh sits at its own origin (the axis through x = y = 0) and
+        // its build item's transform moves it onto the plate, volume kept.
+        let own: Vec<f64> = o["bbox"].as_array().unwrap().iter().map(f).collect();
+        assert!(own[0] < 0.0 && own[3] > 0.0 && own[1] < 0.0 && own[4] > 0.0);
+        let placed = &o["placed"];
+        assert!(rel(f(&placed["volume"]), v_step) < 5e-4, "{member} placed");
+        let bbox: Vec<f64> = placed["bbox"].as_array().unwrap().iter().map(f).collect();
         assert_eq!(bbox[2], 0.0, "{member}: z min");
         assert!(bbox[0] >= 0.0 && bbox[1] >= 0.0, "{member}: {bbox:?}");
+        assert_eq!(f(&placed["bed_area"]), f(&o["bed_area"]));
         // The face on the plate is the hub end: the annulus between hub and bore
         // (a polygon inscribed at 0.01 mm chordal tolerance: within 0.5 %).
         let want = annulus(hub, bore);
@@ -254,8 +269,14 @@ fn pair_3mf_holds_both_members_on_one_plate() {
         );
         x_ranges.push((bbox[0], bbox[3]));
     }
-    // Side by side: the x ranges are apart.
-    assert!(x_ranges[0].1 < x_ranges[1].0, "{x_ranges:?}");
+    // Side by side: the x ranges are at least the plate gap (10 mm) apart.
+    assert!(x_ranges[0].1 + 10.0 <= x_ranges[1].0, "{x_ranges:?}");
+    // Each member in its own colour, as read by lib3mf (sRGB bytes, opaque).
+    let colours: Vec<&Value> = objects.iter().map(|o| &o["colour"]).collect();
+    assert_ne!(colours[0], colours[1]);
+    for c in &colours {
+        assert_eq!(c[3], 255, "{c}");
+    }
 
     // Same input, same bytes.
     let again = generate(
@@ -371,6 +392,121 @@ fn generate_writes_only_what_write_selects() {
         .collect();
     names.sort();
     assert_eq!(names, ["pair.3mf", "report.json"]);
+}
+
+/// The print pose against the poses a test measures itself on the CAD STL:
+/// laid on either end of the axis (every planar face of a blank lies
+/// across the axis), contact and overhang (facets facing down more than
+/// 45 deg from the vertical, not on the bed) computed by trimesh.
+fn check_print_pose(tag: &str, file: &str, name: &str) {
+    let cad = generate(&format!("{tag}_cad"), &template(file), name, &["--write", "stl"]);
+    let print = generate(
+        &format!("{tag}_print"),
+        &template(file),
+        name,
+        &["--write", "stl,report", "--orient", "print"],
+    );
+    let report: Value =
+        serde_json::from_str(&std::fs::read_to_string(print.join("report.json")).unwrap())
+            .unwrap();
+    for (k, member) in ["pinion", "gear"].into_iter().enumerate() {
+        let measured = check("support", &cad.join(format!("{member}.stl")));
+        let chosen = check("support", &print.join(format!("{member}.stl")))["as_written"].clone();
+        // A pose that stands on a face (contact > 0): the others rest on
+        // tooth tip edges.
+        let standing: Vec<&Value> = [&measured["axis_down"], &measured["axis_up"]]
+            .into_iter()
+            .filter(|p| f(&p["contact_area"]) > 0.0)
+            .collect();
+        assert!(!standing.is_empty(), "{tag} {member}: {measured}");
+        let least = standing
+            .iter()
+            .map(|p| f(&p["overhang_area"]))
+            .fold(f64::INFINITY, f64::min);
+        assert!(f(&chosen["contact_area"]) > 0.0, "{tag} {member}");
+        // float32 STL coordinates: areas agree to about 1e-6.
+        assert!(
+            rel(f(&chosen["overhang_area"]), least) < 1e-5,
+            "{tag} {member}: chose {chosen}, candidates {measured}"
+        );
+        let pose = &report["members"][k]["print_pose"];
+        assert!(
+            rel(f(&pose["overhang_area_mm2"]), f(&chosen["overhang_area"])) < 1e-5,
+            "{tag} {member}: report {pose} vs STL {chosen}"
+        );
+        assert!(
+            rel(f(&pose["contact_area_mm2"]), f(&chosen["contact_area"])) < 1e-5,
+            "{tag} {member}: report {pose} vs STL {chosen}"
+        );
+        // Every candidate is reported, the chosen one among them.
+        let candidates = pose["candidates"].as_array().unwrap();
+        assert!(candidates.iter().any(|c| c["face"] == pose["face"]));
+        assert!(candidates.iter().any(|c| c["face"] == "front_face"));
+    }
+}
+
+#[test]
+fn the_print_pose_needs_the_least_support_of_its_candidates() {
+    check_print_pose("pose_seed001", "seed001_17x35.toml", "seed001_17x35");
+    check_print_pose("pose_gleason", "gleason_20x40.toml", "gleason_20x40");
+}
+
+#[test]
+fn a_forced_print_face_is_used_or_refused_by_name() {
+    // Forced onto its front face the pinion is laid axis down: it rests on
+    // its toe tooth tips (the front face stands back from them), as the CAD
+    // STL measured laid on its lowest points.
+    let text = template("seed001_17x35.toml").replace(
+        "stl_tolerance = 0.01        # mm",
+        "stl_tolerance = 0.01\nprint_face_pinion = \"front_face\"",
+    );
+    assert!(text.contains("front_face"), "template changed");
+    let forced = generate(
+        "forced_face",
+        &text,
+        "seed001_17x35",
+        &["--write", "stl,report", "--orient", "print"],
+    );
+    let cad = generate(
+        "forced_face_cad",
+        &template("seed001_17x35.toml"),
+        "seed001_17x35",
+        &["--write", "stl"],
+    );
+    let posed = check("support", &forced.join("pinion.stl"))["as_written"].clone();
+    let down = check("support", &cad.join("pinion.stl"))["axis_down"].clone();
+    assert!(rel(f(&posed["overhang_area"]), f(&down["overhang_area"])) < 1e-5);
+    let report: Value =
+        serde_json::from_str(&std::fs::read_to_string(forced.join("report.json")).unwrap())
+            .unwrap();
+    let pose = &report["members"][0]["print_pose"];
+    assert_eq!(pose["face"], "front_face");
+    assert_eq!(pose["forced"], true);
+
+    // The hubless blank has no hub end: refused before anything is built.
+    let dir = scratch("exchange", "forced_missing");
+    let spec = dir.join("spec.toml");
+    std::fs::write(
+        &spec,
+        hubless().replace(
+            "stl_tolerance = 0.01        # mm",
+            "stl_tolerance = 0.01\nprint_face_gear = \"hub_end\"",
+        ),
+    )
+    .unwrap();
+    let out = Command::new(env!("CARGO_BIN_EXE_bevelforge"))
+        .arg("generate")
+        .arg(&spec)
+        .arg("--out")
+        .arg(&dir)
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(2));
+    let err = String::from_utf8_lossy(&out.stderr);
+    for want in ["output.print_face_gear", "hub_end", "back_face", "front_face"] {
+        assert!(err.contains(want), "{want} not in: {err}");
+    }
+    assert!(!dir.join("hubless").exists(), "nothing written");
 }
 
 #[test]

@@ -465,7 +465,7 @@ pub(crate) static KEYS: &[Key] = &[
         Choice { names: Orientation::NAMES, default: "cad", set: |d, v| set_choice(&mut d.spec.output.orientation, v) }),
     key("output.print_overhang_deg", "print pose: facets facing down more steeply than this from the vertical need support",
         Real { unit: Deg, range: Within(0.0, 90.0), default: Some(45.0), slot: |d| &mut d.spec.output.print_overhang }),
-    key("output.print_face_pinion", "the pinion's face on the print bed: auto (least overhang, ties by largest contact), or back_face, hub_end, web_floor, front_face",
+    key("output.print_face_pinion", "the pinion's face on the print bed: auto (least overhang among the faces that stand on the bed, ties by largest contact), or back_face, hub_end, web_floor, front_face",
         Choice { names: PrintFace::NAMES, default: "auto", set: |d, v| set_choice(&mut d.spec.output.print_face[0], v) }),
     key("output.print_face_gear", "the gear's face on the print bed: auto, back_face, hub_end, web_floor, front_face",
         Choice { names: PrintFace::NAMES, default: "auto", set: |d, v| set_choice(&mut d.spec.output.print_face[1], v) }),

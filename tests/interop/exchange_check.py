@@ -14,10 +14,14 @@ in and prints one JSON object of what it found:
   FreeCAD's "check geometry" runs with BOP checks on) -- the number of
   faulty results by status, and the largest curve-on-surface distance;
 * ``threemf FILE.3mf``: lib3mf (the 3MF Consortium's reference library)
-  reads the package; per mesh object: name, vertex and triangle counts,
-  lib3mf's manifold-and-oriented verdict, volume, bounding box, and the area
-  of the triangles lying on z = 0; plus the model's unit and the reader's
-  warnings;
+  reads the package in strict mode; per mesh object: name, vertex and
+  triangle counts, lib3mf's manifold-and-oriented verdict, volume, bounding
+  box, the area of the triangles lying on z = 0, its material's name and
+  display colour, and the same numbers with its build item's transform
+  applied; plus the model's unit, metadata and the reader's warnings;
+* ``support FILE.stl``: trimesh reads it -- bed contact and overhang area
+  (facets facing down more than 45 deg from the vertical) as written and
+  laid on either end of its axis;
 * ``stl FILE.stl``: trimesh reads it -- volume, watertightness, z range,
   the area of the triangles on z = 0, the flat faces (triangles grouped by
   plane) they belong to and the area of the largest flat face.
@@ -231,33 +235,64 @@ def mesh_numbers(vertices, triangles):
 
 def threemf(path):
     import lib3mf
+    import numpy as np
 
     wrapper = lib3mf.get_wrapper()
     model = wrapper.CreateModel()
     reader = model.QueryReader("3mf")
     reader.SetStrictModeActive(True)
     reader.ReadFromFile(str(path))
+    meta = model.GetMetaDataGroup()
     out = {
         "unit": lib3mf.ModelUnit(model.GetUnit()).name,
         "warnings": [reader.GetWarning(i)[1] for i in range(reader.GetWarningCount())],
+        "metadata": {
+            meta.GetMetaData(i).GetName(): meta.GetMetaData(i).GetValue()
+            for i in range(meta.GetMetaDataCount())
+        },
         "objects": [],
         "build_items": 0,
     }
+    # Each build item's 3 x 4 transform (lib3mf's Transform.Fields: four rows
+    # of three, the last row the translation), by object resource id.
+    placed = {}
     items = model.GetBuildItems()
     while items.MoveNext():
         out["build_items"] += 1
+        item = items.GetCurrent()
+        rows = [list(item.GetObjectTransform().Fields[i]) for i in range(4)]
+        placed[item.GetObjectResourceID()] = (bool(item.HasObjectTransform()), rows)
     it = model.GetMeshObjects()
     while it.MoveNext():
         obj = it.GetCurrentMeshObject()
         vertices = [tuple(p.Coordinates) for p in obj.GetVertices()]
         triangles = [tuple(t.Indices) for t in obj.GetTriangleIndices()]
+        has_transform, rows = placed.get(obj.GetResourceID(), (False, None))
         numbers = mesh_numbers(vertices, triangles)
+        if rows is not None:
+            m = np.array(rows)
+            world = np.array(vertices) @ m[:3] + m[3]
+            placed_numbers = mesh_numbers(world, triangles)
+            numbers["placed"] = {k: placed_numbers[k] for k in ("volume", "bbox", "bed_area")}
+        # (the material group's unique resource id, lib3mf's property id of
+        # the pindex, found).
+        resource, index, found = obj.GetObjectLevelProperty()
+        colour = None
+        material = None
+        if found:
+            group = model.GetBaseMaterialGroupByID(resource)
+            c = group.GetDisplayColor(index)
+            colour = [c.Red, c.Green, c.Blue, c.Alpha]
+            material = group.GetName(index)
         numbers.update(
             {
                 "name": obj.GetName(),
                 "vertices": len(vertices),
                 "triangles": len(triangles),
                 "manifold_and_oriented": bool(obj.IsManifoldAndOriented()),
+                "has_transform": has_transform,
+                "colour": colour,
+                "material": material,
             }
         )
         out["objects"].append(numbers)
@@ -293,9 +328,41 @@ def stl(path):
     return out
 
 
+def support(path, limit_deg=45.0):
+    """Bed contact and overhang areas of an STL in three poses: as written
+    (resting on z = 0), and laid on each end of its axis (z): `axis_down`
+    rests on its lowest points, `axis_up` turned over onto its highest.
+    Contact: triangles with every vertex on the bed plane; overhang: the
+    other triangles facing down more steeply than `limit_deg` from the
+    vertical (unit normal z below -sin(limit))."""
+    import numpy as np
+    import trimesh
+
+    mesh = trimesh.load(str(path), force="mesh", process=False)
+    tri = mesh.vertices[mesh.faces]
+    cross = np.cross(tri[:, 1] - tri[:, 0], tri[:, 2] - tri[:, 0])
+    area = np.linalg.norm(cross, axis=1) / 2
+    ok = area > 0
+    nz = np.where(ok, cross[:, 2] / np.where(ok, 2 * area, 1), 0)
+    steep = -np.sin(np.radians(limit_deg))
+
+    def pose(sign, bed_z):
+        z = sign * tri[:, :, 2]
+        bed = np.all(z == sign * bed_z, axis=1)
+        over = (sign * nz < steep) & ~bed & ok
+        return {"contact_area": float(area[bed].sum()), "overhang_area": float(area[over].sum())}
+
+    z = tri[:, :, 2]
+    return {
+        "as_written": pose(1, 0.0),
+        "axis_down": pose(1, z.min()),
+        "axis_up": pose(-1, z.max()),
+    }
+
+
 def main():
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    p.add_argument("what", choices=["assembly", "volume", "analyze", "threemf", "stl"])
+    p.add_argument("what", choices=["assembly", "volume", "analyze", "threemf", "stl", "support"])
     p.add_argument("file")
     args = p.parse_args()
     commands = {
@@ -304,6 +371,7 @@ def main():
         "analyze": analyze,
         "threemf": threemf,
         "stl": stl,
+        "support": support,
     }
     result = commands[args.what](args.file)
     json.dump(result, sys.stdout)
