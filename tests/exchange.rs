@@ -399,7 +399,12 @@ fn generate_writes_only_what_write_selects() {
 /// across the axis), contact and overhang (facets facing down more than
 /// 45 deg from the vertical, not on the bed) computed by trimesh.
 fn check_print_pose(tag: &str, file: &str, name: &str) {
-    let cad = generate(&format!("{tag}_cad"), &template(file), name, &["--write", "stl"]);
+    let cad = generate(
+        &format!("{tag}_cad"),
+        &template(file),
+        name,
+        &["--write", "stl"],
+    );
     let print = generate(
         &format!("{tag}_print"),
         &template(file),
@@ -407,8 +412,7 @@ fn check_print_pose(tag: &str, file: &str, name: &str) {
         &["--write", "stl,report", "--orient", "print"],
     );
     let report: Value =
-        serde_json::from_str(&std::fs::read_to_string(print.join("report.json")).unwrap())
-            .unwrap();
+        serde_json::from_str(&std::fs::read_to_string(print.join("report.json")).unwrap()).unwrap();
     for (k, member) in ["pinion", "gear"].into_iter().enumerate() {
         let measured = check("support", &cad.join(format!("{member}.stl")));
         let chosen = check("support", &print.join(format!("{member}.stl")))["as_written"].clone();
@@ -503,7 +507,12 @@ fn a_forced_print_face_is_used_or_refused_by_name() {
         .unwrap();
     assert_eq!(out.status.code(), Some(2));
     let err = String::from_utf8_lossy(&out.stderr);
-    for want in ["output.print_face_gear", "hub_end", "back_face", "front_face"] {
+    for want in [
+        "output.print_face_gear",
+        "hub_end",
+        "back_face",
+        "front_face",
+    ] {
         assert!(err.contains(want), "{want} not in: {err}");
     }
     assert!(!dir.join("hubless").exists(), "nothing written");

@@ -233,19 +233,6 @@ pub fn bed_area(mesh: &Mesh) -> f64 {
     support_areas(mesh, std::f64::consts::FRAC_PI_2).0
 }
 
-/// The mesh's bounding box in the plane, ([x min, y min], [x max, y max]), mm.
-pub fn plan_box(mesh: &Mesh) -> ([f64; 2], [f64; 2]) {
-    mesh.vertices.iter().fold(
-        ([f64::INFINITY; 2], [f64::NEG_INFINITY; 2]),
-        |(lo, hi), v| {
-            (
-                [lo[0].min(v.x), lo[1].min(v.y)],
-                [hi[0].max(v.x), hi[1].max(v.y)],
-            )
-        },
-    )
-}
-
 /// Largest distance of a vertex from the Z axis, mm.
 pub fn radius(mesh: &Mesh) -> f64 {
     mesh.vertices

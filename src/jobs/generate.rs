@@ -72,8 +72,13 @@ pub fn build_pair_trusting(spec: &PairSpec, trust: Trust) -> Result<PairResult, 
         let mass = mass_properties(&model, density);
         let mesh = mesh_gear(&model, spec.output.stl_tolerance);
         let force = spec.output.print_face[model.member as usize].role();
-        let print = orient::choose(&model, &mesh, spec.output.print_overhang.to_degrees(), force)
-            .expect("forced print faces are checked before the build");
+        let print = orient::choose(
+            &model,
+            &mesh,
+            spec.output.print_overhang.to_degrees(),
+            force,
+        )
+        .expect("forced print faces are checked before the build");
         Ok(MemberResult {
             model,
             brep,

@@ -7,8 +7,8 @@ use super::error::SpecError;
 use super::keys::{self, count_rule, Fallback, Key, Kind, Range, Unit, KEYS, NAME_RULE};
 use super::simulation::MeshStiffness;
 use super::types::{
-    BlankSpec, EndFaces, FileFormats, Keyway, LoadSpec, MaterialSpec, Orientation, OutputSpec, PrintFace,
-    PairParams, PairSpec, ProfileKind, StatedValues, ToothSystem,
+    BlankSpec, EndFaces, FileFormats, Keyway, LoadSpec, MaterialSpec, Orientation, OutputSpec,
+    PairParams, PairSpec, PrintFace, ProfileKind, StatedValues, ToothSystem,
 };
 
 /// One value as the input gave it, before the key table gives it meaning.
