@@ -312,14 +312,13 @@ mod tests {
         // nothing overhangs.
         let (contact, over) = support_areas(&posed(&m, &BASE), 45f64.to_radians());
         assert_eq!((contact, over), (16.0, 0.0));
-        // On its top the sides face down at 26.57 deg from the vertical (under
-        // 45: printable) and the 4 x 4 base is a flat ceiling.
+        // Stood on its small top, the sides face down at 26.57 deg from the
+        // vertical (under 45: printable) and the 4 x 4 base faces up.
         let on_top = posed(&m, &TOP);
         let (contact, over) = support_areas(&on_top, 45f64.to_radians());
-        assert_eq!(contact, 4.0);
-        assert!((over - 16.0).abs() < 1e-12, "{over}");
-        // A 20 deg limit counts the sides too.
+        assert_eq!((contact, over), (4.0, 0.0));
+        // A 20 deg limit counts the sides.
         let (_, over) = support_areas(&on_top, 20f64.to_radians());
-        assert!((over - 16.0 - sides).abs() < 1e-9, "{over}");
+        assert!((over - sides).abs() < 1e-9, "{over}");
     }
 }
