@@ -6,7 +6,7 @@ use crate::design::stated::Trust;
 use crate::error::Error;
 use crate::jobs;
 use crate::jobs::generate::DEFAULT_TEMPLATE;
-use crate::jobs::input::read_spec;
+use crate::input::read_spec;
 use clap::{Parser, Subcommand, ValueEnum};
 use std::path::PathBuf;
 
@@ -646,9 +646,9 @@ fn batch(a: BatchArgs) -> Result<String, Error> {
 }
 
 /// The files a `--write` list selects.
-fn outputs(write: &[WriteKind]) -> jobs::generate::Outputs {
+fn outputs(write: &[WriteKind]) -> crate::pair::Outputs {
     let chosen = |kind| write.contains(&kind);
-    jobs::generate::Outputs {
+    crate::pair::Outputs {
         step: chosen(WriteKind::Step),
         stl: chosen(WriteKind::Stl),
         threemf: chosen(WriteKind::ThreeMf),

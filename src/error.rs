@@ -19,9 +19,17 @@ pub enum Error {
     /// The B-rep could not be made (an internal failure).
     #[error("{0}")]
     Brep(#[from] crate::brep::BrepError),
-    /// A batch table could not be read, or some of its rows failed.
+    /// Some rows of a batch failed, or shard summaries do not fit.
     #[error("{0}")]
     Batch(#[from] crate::batch::BatchError),
+    /// A batch table cannot be read at all (exit code 2): nothing was run.
+    #[error("{}: {message}", .path.display())]
+    Table {
+        /// The table file.
+        path: PathBuf,
+        /// What is wrong, naming the column or line.
+        message: String,
+    },
     /// A simulation could not go on with the integrator settings given; what
     /// it computed up to then has been written, marked partial (the message
     /// says where, when and in what state it stopped).
@@ -112,7 +120,7 @@ impl Error {
             Error::Fe(e) => e.exit_code(),
             Error::Io { source, .. } if user_caused(source) => 2,
             Error::Io { .. } => 1,
-            Error::Output { .. } | Error::InputFile { .. } => 2,
+            Error::Output { .. } | Error::InputFile { .. } | Error::Table { .. } => 2,
         }
     }
 }

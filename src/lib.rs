@@ -7,6 +7,8 @@
 //!
 //! - `cli` (I/O): the command line; hands each subcommand to its job.
 //! - `jobs`, `batch`, `sweep` (I/O): the job layer, one module per subcommand.
+//! - `input` (I/O): reading parameter files and tables (batch, FE stiffness).
+//! - `pair`: the built pair (`build_pair`) and its files' bytes, in memory.
 //! - `fe`, `multibody`: FE contact analysis (CalculiX); the multibody model.
 //! - `ltca`, `dynamics`: loaded tooth contact analysis; the lumped model.
 //! - `simcore`: the simulation core both dynamic models run on (integrators, run loop, drives).
@@ -36,6 +38,7 @@ pub mod error;
 pub mod export;
 pub mod fe;
 pub mod geom;
+pub mod input;
 pub mod jobs;
 pub mod kinematics;
 pub mod ltca;
@@ -44,6 +47,7 @@ pub mod mesh;
 pub mod meshcheck;
 pub mod model;
 pub mod multibody;
+pub mod pair;
 pub mod simcore;
 pub mod spec;
 pub mod stress;

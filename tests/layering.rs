@@ -4,6 +4,9 @@
 //! is read from ARCHITECTURE.md (between `<!-- layers -->` and
 //! `<!-- /layers -->`, top layer first), so it lives in one place.
 //!
+//! Arrows between files are checked too: no two files may use each other
+//! (a circle, through `crate::` or `super::` paths), even inside one layer.
+//!
 //! What is scanned: every .rs file under src/ except test modules (files
 //! named tests.rs or inside a `tests/` folder, and everything after a
 //! file's first `#[cfg(test)]` line), with `//` comments removed.
@@ -213,6 +216,129 @@ fn violations(layers: &Layers, src: &Path) -> Vec<String> {
         }
     }
     bad
+}
+
+/// The module path of a source file: `jobs/simulate.rs` is
+/// `["jobs", "simulate"]`, `pair/mod.rs` is `["pair"]`.
+fn module_path(rel: &str) -> Vec<String> {
+    let mut parts: Vec<String> = rel
+        .trim_end_matches(".rs")
+        .split('/')
+        .map(str::to_string)
+        .collect();
+    if parts.last().is_some_and(|p| p == "mod") {
+        parts.pop();
+    }
+    parts
+}
+
+/// The paths a file's code names from the crate root, each as its
+/// segments: `crate::a::b::C` and `super::b` (resolved against the file's
+/// own module), with `{..}` groups expanded one level.
+fn used_paths(code: &str, own: &[String]) -> Vec<Vec<String>> {
+    let segments = |s: &str| -> Vec<String> {
+        let mut out = vec![];
+        let mut rest = s;
+        loop {
+            let id = ident(rest);
+            if id.is_empty() {
+                break;
+            }
+            out.push(id.to_string());
+            match rest[id.len()..].strip_prefix("::") {
+                Some(r) => rest = r,
+                None => break,
+            }
+        }
+        out
+    };
+    let mut out = vec![];
+    for (root, prefix) in [(vec![], "crate::"), (own[..own.len() - 1].to_vec(), "super::")] {
+        for (i, _) in code.match_indices(prefix) {
+            if i > 0 {
+                let before = code[..i].chars().next_back().unwrap();
+                if before.is_ascii_alphanumeric() || before == '_' || before == ':' {
+                    continue;
+                }
+            }
+            let rest = &code[i + prefix.len()..];
+            let mut base = root.clone();
+            let head = segments(rest);
+            let after = &rest[head.iter().map(|h| h.len() + 2).sum::<usize>()..];
+            base.extend(head.iter().cloned());
+            if let Some(group) = after.strip_prefix('{').or(rest.strip_prefix('{')) {
+                let inner = &group[..group.find('}').unwrap_or(group.len())];
+                for item in inner.split(',') {
+                    let mut p = base.clone();
+                    p.extend(segments(item.trim()));
+                    out.push(p);
+                }
+            } else {
+                out.push(base);
+            }
+        }
+    }
+    out
+}
+
+/// Every pair of files under `src` that use each other, as
+/// "src/a.rs <-> src/b.rs" lines.
+fn file_circles(src: &Path) -> Vec<String> {
+    let mut files = vec![];
+    sources(src, src, &mut files);
+    let keys: Vec<String> = files
+        .iter()
+        .map(|f| f.to_string_lossy().replace('\\', "/"))
+        .collect();
+    let by_path: BTreeMap<Vec<String>, String> =
+        keys.iter().map(|k| (module_path(k), k.clone())).collect();
+    let mut arrows = std::collections::BTreeSet::new();
+    for key in &keys {
+        let own = module_path(key);
+        if own.is_empty() {
+            continue; // lib.rs, main.rs
+        }
+        let code = code(&std::fs::read_to_string(src.join(key)).unwrap());
+        for path in used_paths(&code, &own) {
+            // The longest prefix of the path that is a file is the file used.
+            let target = (1..=path.len())
+                .rev()
+                .find_map(|n| by_path.get(&path[..n]));
+            if let Some(t) = target {
+                if t != key {
+                    arrows.insert((key.clone(), t.clone()));
+                }
+            }
+        }
+    }
+    arrows
+        .iter()
+        .filter(|(a, b)| a < b && arrows.contains(&(b.clone(), a.clone())))
+        .map(|(a, b)| format!("src/{a} <-> src/{b}: the two files use each other (move what both need into a third, lower file)"))
+        .collect()
+}
+
+#[test]
+fn no_two_files_use_each_other() {
+    let circles = file_circles(&repo().join("src"));
+    assert!(circles.is_empty(), "circles between files:\n{}", circles.join("\n"));
+}
+
+// The circle finder on made-up sources: `a` and `b` use each other through
+// `crate::` and `super::` (one in a group); `c` uses `a` one way only.
+#[test]
+fn the_checker_finds_a_circle_between_two_files() {
+    let dir = std::env::temp_dir().join(format!("layering-circle-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(dir.join("jobs")).unwrap();
+    std::fs::write(dir.join("jobs/mod.rs"), "pub mod a;\npub mod b;\npub mod c;\n").unwrap();
+    std::fs::write(dir.join("jobs/a.rs"), "use crate::jobs::b::Thing;\n").unwrap();
+    std::fs::write(dir.join("jobs/b.rs"), "use super::{c, a::helper};\n").unwrap();
+    std::fs::write(dir.join("jobs/c.rs"), "use super::a::helper;\n").unwrap();
+    let circles = file_circles(&dir);
+    let _ = std::fs::remove_dir_all(&dir);
+    assert_eq!(circles.len(), 1, "{circles:#?}");
+    assert!(circles[0].starts_with("src/jobs/a.rs <-> src/jobs/b.rs"), "{}", circles[0]);
 }
 
 #[test]

@@ -10,7 +10,8 @@
 //! interpreter released (`Python::detach`), so other Python threads go on.
 
 use bevelforge::design::stated::Trust;
-use bevelforge::jobs::generate::{self, PairResult};
+use bevelforge::export::folder as output_folder;
+use bevelforge::pair::{self, PairResult};
 use bevelforge::spec::{PairSpec, SpecError};
 use bevelforge::Error;
 use pyo3::exceptions::{PyRuntimeError, PyValueError};
@@ -351,7 +352,7 @@ impl NativePair {
     fn new(py: Python<'_>, text: &str, trust_stated: bool) -> PyResult<Self> {
         let spec = parse(py, text)?;
         let t = trust(trust_stated);
-        let built = py.detach(|| generate::build_pair_trusting(&spec, t));
+        let built = py.detach(|| pair::build_pair_trusting(&spec, t));
         let result = built.map_err(|e| to_py(py, e))?;
         Ok(NativePair {
             result,
@@ -373,7 +374,7 @@ impl NativePair {
 
     /// `report.json` as `generate` writes it.
     fn report_json(&self) -> String {
-        generate::report_json(&self.result)
+        pair::report_json(&self.result)
     }
 
     /// The derived numbers as `explain --json` prints them.
@@ -391,12 +392,12 @@ impl NativePair {
     /// One member's STEP text (`pinion.step` or `gear.step`).
     fn step(&self, py: Python<'_>, member: usize) -> PyResult<String> {
         let m = member_index(member)?;
-        Ok(py.detach(|| generate::member_step_text(&self.result.members[m])))
+        Ok(py.detach(|| pair::member_step_text(&self.result.members[m])))
     }
 
     /// `pair.step`: both members, the gear in mesh position.
     fn assembly_step(&self, py: Python<'_>) -> String {
-        py.detach(|| generate::assembly_step_text(&self.result))
+        py.detach(|| pair::assembly_step_text(&self.result))
     }
 
     /// One member's STL bytes at the pair's tolerance (`None`) or another
@@ -413,7 +414,7 @@ impl NativePair {
         let mesh = self.mesh_at(py, m, tolerance)?;
         let bytes = py.detach(|| {
             let mesh = mesh.as_ref().unwrap_or(&self.result.members[m].mesh);
-            generate::member_stl_bytes(&self.result.spec, self.member_name(m), mesh, ascii)
+            pair::member_stl_bytes(&self.result.spec, self.member_name(m), mesh, ascii)
         });
         Ok(PyBytes::new(py, &bytes))
     }
@@ -468,13 +469,13 @@ impl NativePair {
     ) -> PyResult<Vec<PathBuf>> {
         let outputs = outputs(py, &formats)?;
         let written = py.detach(|| {
-            let files = generate::output_files_selected(&self.result, &outputs);
+            let files = pair::output_files_selected(&self.result, &outputs);
             // As generate: NAME/ may hold other jobs' folders (check/, ...).
-            let owned = bevelforge::batch::owned_files();
-            generate::write_folder_owning(
+            let owned = bevelforge::pair::owned_files();
+            output_folder::write_folder_owning(
                 &directory.join(&self.result.spec.name),
                 &files,
-                generate::Owned::Names(&owned),
+                output_folder::Owned::Names(&owned),
             )
         });
         written.map_err(|e| to_py(py, e))
@@ -515,8 +516,8 @@ impl NativePair {
 }
 
 /// The output selection from format names, each refused by name if unknown.
-fn outputs(py: Python<'_>, formats: &[String]) -> PyResult<generate::Outputs> {
-    let mut o = generate::Outputs {
+fn outputs(py: Python<'_>, formats: &[String]) -> PyResult<pair::Outputs> {
+    let mut o = pair::Outputs {
         step: false,
         stl: false,
         threemf: false,
@@ -559,7 +560,7 @@ fn build_many(py: Python<'_>, texts: Vec<String>, trust_stated: bool) -> PyResul
             .par_iter()
             .map(|text| {
                 let spec = bevelforge::spec::parse_toml(text)?;
-                generate::build_pair_trusting(&spec, t)
+                pair::build_pair_trusting(&spec, t)
             })
             .collect()
     });

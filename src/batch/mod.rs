@@ -1,8 +1,8 @@
 //! `bevelforge batch`: every pair of a table, in parallel, each into its own
 //! folder, with a summary of every row.
 //!
-//! Modules, one job each: [`table`] reads a CSV or TOML table into rows,
-//! [`shard`] picks a shard's rows, [`stamp`] tells whether a row's folder is
+//! Modules, one job each ([`crate::input::table`] reads the table into
+//! rows): [`shard`] picks a shard's rows, [`stamp`] tells whether a row's folder is
 //! up to date (`--resume`), [`run`] builds and writes the rows, [`progress`]
 //! reports them as they finish, [`summary`] writes the batch summary, and
 //! [`merge`] joins shard summaries.
@@ -16,10 +16,10 @@ pub mod run;
 pub mod shard;
 pub mod stamp;
 pub mod summary;
-pub mod table;
 
 pub use merge::merge_summaries;
-pub use run::{owned_files, run_batch, BatchOptions};
+pub use crate::pair::owned_files;
+pub use run::{run_batch, BatchOptions};
 pub use shard::Shard;
 
 use std::path::PathBuf;
@@ -27,14 +27,6 @@ use std::path::PathBuf;
 /// Why a batch (or a merge) stopped or did not fully succeed.
 #[derive(Debug, thiserror::Error)]
 pub enum BatchError {
-    /// The table cannot be read at all (exit code 2): nothing was run.
-    #[error("{}: {message}", .path.display())]
-    Table {
-        /// The table file.
-        path: PathBuf,
-        /// What is wrong, naming the column or line.
-        message: String,
-    },
     /// Some rows failed (exit code 2, or 1 if a row hit an internal
     /// failure, a bug); the others were written, and the summary lists
     /// every row.
@@ -69,7 +61,7 @@ impl BatchError {
     /// failed by their input or the disk, 1 for a bug.
     pub fn exit_code(&self) -> i32 {
         match self {
-            BatchError::Table { .. } | BatchError::Merge(_) => 2,
+            BatchError::Merge(_) => 2,
             BatchError::RowsFailed {
                 internal: false, ..
             } => 2,
@@ -89,13 +81,4 @@ pub(crate) fn list_rows(rows: &[usize]) -> String {
     } else {
         format!("{word} {}", shown.join(", "))
     }
-}
-
-/// Lowercase hex of a SHA-256 digest of `bytes`.
-pub(crate) fn sha256_hex(bytes: &[u8]) -> String {
-    use sha2::{Digest, Sha256};
-    Sha256::digest(bytes)
-        .iter()
-        .map(|b| format!("{b:02x}"))
-        .collect()
 }

@@ -3,14 +3,14 @@
 //! worker threads; a failing row is recorded and the others go on.
 
 use super::progress::Progress;
-use super::stamp::{self, STAMP_FILE};
+use super::stamp;
 use super::summary::{BatchSummary, RowCounts, RowStatus, SummaryLine};
-use super::table::{read_table, TableRow};
 use super::{list_rows, BatchError, Shard};
 use crate::design::stated::Trust;
 use crate::error::Error;
 use crate::export::folder::{write_folder_owning, Owned};
-use crate::jobs::generate::{build_pair_trusting, output_files_selected, Outputs};
+use crate::input::table::{read_table, TableRow};
+use crate::pair::{build_pair_trusting, output_files_selected, owned_files, Outputs, STAMP_FILE};
 use rayon::prelude::*;
 use std::panic::{catch_unwind, AssertUnwindSafe};
 use std::path::{Path, PathBuf};
@@ -186,7 +186,7 @@ fn run_row(row: &TableRow, options: &BatchOptions) -> SummaryLine {
 /// A row's `simulation.mesh_stiffness = "fe:PATH"` names an FE stiffness
 /// table relative to the batch table `table` (the row's parameter file):
 /// read and checked as `bevelforge simulate` reads it
-/// (`jobs::simulate::read_fe_stiffness`), so a missing or bad one fails
+/// (`input::read_fe_stiffness`), so a missing or bad one fails
 /// that row (key, value, path) and every other row is still written. The
 /// batch builds the solids only, which the table does not change; the
 /// row's `report.json` echoes the value as written (relative to the table).
@@ -194,19 +194,9 @@ fn fe_table_resolves(spec: &crate::spec::PairSpec, table: &Path) -> Result<(), E
     if let Some(crate::spec::MeshStiffness::Fe { table: None, .. }) =
         &spec.simulation.mesh_stiffness
     {
-        crate::jobs::simulate::read_fe_stiffness(spec.clone(), table)?;
+        crate::input::read_fe_stiffness(spec.clone(), table)?;
     }
     Ok(())
-}
-
-/// The files a row's folder `NAME/` holds from `generate` or `batch`
-/// (every `--write` choice and the stamp): what they replace or remove.
-/// Any other entry (`check/`, `ltca/`, `stress.json`, ...) is another
-/// job's and stays.
-pub fn owned_files() -> Vec<&'static str> {
-    let mut names = Outputs::ALL.file_names();
-    names.push(STAMP_FILE);
-    names
 }
 
 /// The summary line of a failed row. The files an earlier batch wrote for

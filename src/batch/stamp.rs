@@ -7,13 +7,13 @@
 
 use super::summary::SummaryLine;
 use crate::design::stated::Trust;
-use crate::jobs::generate::Outputs;
+use crate::pair::Outputs;
 use crate::spec::PairSpec;
 use serde::{Deserialize, Serialize};
 use std::path::Path;
 
 /// File name of the stamp inside each row's folder.
-pub const STAMP_FILE: &str = ".bevelforge-batch.json";
+pub use crate::pair::STAMP_FILE;
 
 /// Bumped when the stamp's meaning changes, so older stamps never match.
 const STAMP_FORMAT: u32 = 1;
@@ -61,7 +61,7 @@ pub fn input_hash(spec: &PairSpec, outputs: &Outputs, trust: Trust) -> String {
         env!("CARGO_PKG_VERSION"),
         write_label(outputs)
     );
-    super::sha256_hex(text.as_bytes())
+    crate::input::sha256_hex(text.as_bytes())
 }
 
 /// The stamp file's bytes for a folder holding `files`.

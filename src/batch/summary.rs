@@ -6,7 +6,7 @@
 use super::Shard;
 use crate::error::Error;
 use crate::export::write_atomic;
-use crate::jobs::generate::PairResult;
+use crate::pair::PairResult;
 use serde::{Deserialize, Serialize};
 use std::path::Path;
 

@@ -14,7 +14,7 @@ use std::path::{Path, PathBuf};
 /// tolerance `tol` (mm): the file read here, the parsing in
 /// `meshcheck::step_text_mesh`.
 fn read_step_mesh(path: &Path, tol: f64) -> Result<TriangleMesh, MeshCheckError> {
-    let text = super::input::read_text(path).map_err(|e| MeshCheckError::Read {
+    let text = crate::input::read_text(path).map_err(|e| MeshCheckError::Read {
         path: path.display().to_string(),
         what: e.to_string(),
     })?;

@@ -9,9 +9,9 @@ use crate::dynamics::plot::{force_svg, sweep_svg};
 use crate::dynamics::run::{max_speed, method, simulate_partial, LumpedRun};
 use crate::dynamics::setup::{setup, LumpedSetup};
 use crate::dynamics::sweep::{sweep, SweepPoint, SweepRange};
+use super::sim_folder::write_sim_outputs;
 use crate::error::Error;
 use crate::export::csv_text;
-use crate::export::folder::write_folder;
 use crate::simcore::budget::check_min_step;
 use crate::simcore::drives::{Drives, Load, TorqueMeans};
 use crate::simcore::partial::{history_file, integration_error, Completion, SimOutputs, StopNote};
@@ -77,28 +77,6 @@ fn bar(len: u64, what: &str) -> Option<ProgressBar> {
     })
 }
 
-/// Reads the FE stiffness table `simulation.mesh_stiffness = "fe:PATH"`
-/// names (PATH relative to the folder of `input`, the parameter file) into
-/// `spec`; any other value passes unchanged. A missing or unreadable file,
-/// bad columns, or a stiffness that is not finite and positive is an error
-/// naming the key, the value and the path looked at (exit code 2), before
-/// any computation.
-pub fn read_fe_stiffness(mut spec: PairSpec, input: &Path) -> Result<PairSpec, Error> {
-    if let Some(crate::spec::MeshStiffness::Fe { path, table }) =
-        &mut spec.simulation.mesh_stiffness
-    {
-        let file = input.parent().unwrap_or(Path::new("")).join(&*path);
-        let shown = format!("\"fe:{path}\" ({})", file.display());
-        let text = super::input::read_text(&file).map_err(|e| SpecError::OutOfRange {
-            key: "simulation.mesh_stiffness".into(),
-            value: format!("{shown}: {e}"),
-            allowed: "the path of a readable FE mesh_stiffness.csv (from `bevelforge fe`), relative to the parameter file".into(),
-        })?;
-        *table = Some(crate::spec::parse_fe_stiffness(&shown, &text)?);
-    }
-    Ok(spec)
-}
-
 /// The dynamic model `simulate` runs.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum DynamicModel {
@@ -124,9 +102,9 @@ pub struct SimulateRequest {
 /// `bevelforge simulate FILE`: refuses options the chosen model cannot
 /// take, runs it and writes `out/NAME/simulate/`; returns the text to print.
 pub fn simulate_job(file: &Path, req: &SimulateRequest, out: &Path) -> Result<String, Error> {
-    let spec = super::input::read_spec(file)?;
-    super::input::require_section(file, "simulation", "simulate")?;
-    let spec = read_fe_stiffness(spec, file)?;
+    let spec = crate::input::read_spec(file)?;
+    crate::input::require_section(file, "simulation", "simulate")?;
+    let spec = crate::input::read_fe_stiffness(spec, file)?;
     match req.model {
         DynamicModel::Lumped => {
             if !req.mounting.active().is_empty() {
@@ -168,22 +146,6 @@ pub fn lumped_job(
 ) -> Result<String, Error> {
     let outputs = lumped_outputs(spec, trust, sweep_range)?;
     write_sim_outputs(outputs, &out.join(&spec.name).join("simulate"))
-}
-
-/// Writes a simulation's files as `folder` (one folder swap) and returns its
-/// text with the paths written, or, for a run that stopped, the error that
-/// says why and where its partial files are.
-pub fn write_sim_outputs(outputs: SimOutputs, folder: &Path) -> Result<String, Error> {
-    let written = write_folder(folder, &outputs.files)?;
-    match outputs.outcome {
-        Ok(mut msg) => {
-            for p in written {
-                let _ = writeln!(msg, "wrote {}", p.display());
-            }
-            Ok(msg)
-        }
-        Err(note) => Err(Error::Stopped(note.message(folder))),
-    }
 }
 
 /// The lumped simulation of `spec` in memory: the files of `NAME/simulate/`

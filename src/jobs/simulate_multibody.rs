@@ -4,15 +4,14 @@
 //! multibody.json (`"complete": false`) and multibody.partial.csv instead
 //! (`simcore::partial`) and fails with exit code 2.
 
-use super::simulate::write_sim_outputs;
+use super::sim_folder::write_sim_outputs;
 use crate::design::stated::Trust;
 use crate::error::Error;
 use crate::export::csv_text;
 use crate::kinematics::Mounting;
 use crate::multibody::bearings::MultibodyState;
-use crate::multibody::run::MultibodyModel;
-use crate::multibody::run::{setup_mounted, simulate_partial, ModelInfo, MultibodyRun, Stats};
-use crate::multibody::simulate::run_settings;
+use crate::multibody::run::{run_settings, simulate_partial, MultibodyRun, Stats};
+use crate::multibody::setup::{setup_mounted, ModelInfo, MultibodyModel};
 use crate::simcore::drives::Load;
 use crate::simcore::ode::StepStats;
 use crate::simcore::partial::{history_file, Completion, SimOutputs, StopNote};

@@ -33,7 +33,6 @@
 //! -F dx/du1 = -F n and -F dx/du2 = +F n: the potential's exact gradient
 //! again.
 
-use super::fe_stiffness::StiffnessScale;
 use super::forces::ForceLaw;
 use super::friction::Friction;
 use crate::geom::V3;
@@ -581,5 +580,47 @@ impl Contact<'_> {
             }
         }
         lag_at(0.5 * (lo + hi))
+    }
+}
+
+/// The spring factor s(th1) over one pinion pitch.
+#[derive(Debug, Clone, PartialEq)]
+pub struct StiffnessScale {
+    /// Period: the pinion pitch, rad.
+    pub pitch: f64,
+    /// Rolls of the nodes, rad, ascending in [0, pitch).
+    pub roll: Vec<f64>,
+    /// Factor at each node, unitless; one node: constant.
+    pub factor: Vec<f64>,
+}
+
+impl StiffnessScale {
+    /// A constant factor `s`.
+    pub fn constant(pitch: f64, s: f64) -> StiffnessScale {
+        StiffnessScale {
+            pitch,
+            roll: vec![0.0],
+            factor: vec![s],
+        }
+    }
+
+    /// The factor at pinion roll `th1` (rad): linear between the nodes,
+    /// periodic over the pitch.
+    pub fn at(&self, th1: f64) -> f64 {
+        let n = self.factor.len();
+        if n == 1 {
+            return self.factor[0];
+        }
+        let x = th1.rem_euclid(self.pitch);
+        let after = self.roll.partition_point(|&r| r <= x);
+        let (x0, s0) = match after {
+            0 => (self.roll[n - 1] - self.pitch, self.factor[n - 1]),
+            i => (self.roll[i - 1], self.factor[i - 1]),
+        };
+        let (x1, s1) = match after {
+            i if i == n => (self.roll[0] + self.pitch, self.factor[0]),
+            i => (self.roll[i], self.factor[i]),
+        };
+        s0 + (s1 - s0) * (x - x0) / (x1 - x0)
     }
 }

@@ -6,8 +6,8 @@
 //! the face (`contact`, from the tooth contact analysis of
 //! `kinematics::tca`), with the ADAMS IMPACT, RecurDyn and Hertz force laws
 //! (`forces`) and Coulomb friction with a stiction transition (`friction`);
-//! set up as equations of motion by `run`, run on the shared core of
-//! `simcore` (`simulate`), written by the job layer (`jobs::simulate_multibody`). Units inside:
+//! set up as equations of motion by `setup`, run on the shared core of
+//! `simcore` by `run` (as `dynamics` names its files), written by the job layer (`jobs::simulate_multibody`). Units inside:
 //! SI (m, kg, s, N, rad); the force laws take mm, as their sources do.
 
 pub mod bearings;
@@ -18,7 +18,7 @@ pub mod forces;
 pub mod friction;
 pub mod plot;
 pub mod run;
-pub mod simulate;
+pub mod setup;
 
 #[cfg(test)]
 mod tests;

@@ -80,8 +80,8 @@ fn a_pom_pinion_has_pom_mass_and_inertia() {
     let pom =
         crate::spec::parse_toml(&text.replace("[pinion]", "[pinion]\nmaterial = \"POM\"")).unwrap();
     let (s, p) = (
-        super::run::setup(&steel, Trust::Primary).unwrap(),
-        super::run::setup(&pom, Trust::Primary).unwrap(),
+        super::setup::setup(&steel, Trust::Primary).unwrap(),
+        super::setup::setup(&pom, Trust::Primary).unwrap(),
     );
     let design = design_spec(&pom, Trust::Primary).unwrap();
     let models = pair_models(&design, &pom).unwrap();
@@ -120,7 +120,7 @@ fn seed001_line() -> crate::spec::PairSpec {
 /// The multibody contact's torsional stiffness at the gear, N m/rad, mean
 /// over one pinion pitch (20 rolls), at gear torque `torque` (N m), by
 /// central differences of the contact torque in the gear lag.
-fn mean_torsional_stiffness(model: &super::run::MultibodyModel, torque: f64, z1: f64) -> f64 {
+fn mean_torsional_stiffness(model: &super::setup::MultibodyModel, torque: f64, z1: f64) -> f64 {
     use crate::geom::V3;
     let c = model.contact();
     let n = 20;
@@ -150,7 +150,7 @@ fn mean_torsional_stiffness(model: &super::run::MultibodyModel, torque: f64, z1:
 #[test]
 fn line_law_matches_iso_and_the_lumped_model() {
     let spec = seed001_line();
-    let model = super::run::setup(&spec, Trust::Primary).unwrap();
+    let model = super::setup::setup(&spec, Trust::Primary).unwrap();
     let design = design_spec(&spec, Trust::Primary).unwrap();
     let rb2 = design.gear.mean_pitch_diameter / 2.0 * design.pressure_angle.cos() * 1e-3;
     let z1 = design.pinion.teeth as f64;
@@ -207,7 +207,7 @@ fn held_pinion_step(extra: &str) -> crate::spec::PairSpec {
 
 /// An FE table of `rows` (N/um) at rolls equally spaced over one pinion
 /// pitch of seed 001's 17-tooth pinion from roll 0, read into `spec` as the
-/// job layer does (`jobs::simulate::read_fe_stiffness` reads the file).
+/// job layer does (`input::read_fe_stiffness` reads the file).
 fn with_fe_table(mut spec: crate::spec::PairSpec, rows: &[f64]) -> crate::spec::PairSpec {
     let pitch_deg = 360.0 / 17.0;
     let mut csv = String::from("pinion_roll_deg,mesh_stiffness_n_per_um,loaded_te_urad\n");
@@ -226,10 +226,10 @@ fn with_fe_table(mut spec: crate::spec::PairSpec, rows: &[f64]) -> crate::spec::
 
 /// The gear's oscillation frequency in a run of `model`: upward zero
 /// crossings of its speed (linear between samples), Hz.
-fn free_frequency(spec: &crate::spec::PairSpec, model: &super::run::MultibodyModel) -> f64 {
-    let (step, from, m) = super::simulate::run_settings(spec, model).unwrap();
+fn free_frequency(spec: &crate::spec::PairSpec, model: &super::setup::MultibodyModel) -> f64 {
+    let (step, from, m) = super::run::run_settings(spec, model).unwrap();
     let sim = &spec.simulation;
-    let r = super::simulate::simulate(
+    let r = super::run::simulate(
         model,
         m,
         model.initial_state(),
@@ -263,7 +263,7 @@ fn free_frequency(spec: &crate::spec::PairSpec, model: &super::run::MultibodyMod
 fn an_fe_table_sets_the_linearised_mesh_stiffness_at_each_roll() {
     let rows = [150.0, 190.0, 240.0, 210.0, 160.0];
     let spec = with_fe_table(held_pinion_step(""), &rows);
-    let model = super::run::setup(&spec, Trust::Primary).unwrap();
+    let model = super::setup::setup(&spec, Trust::Primary).unwrap();
     let info = model.info.fe_stiffness.as_ref().unwrap();
     assert!(info.fit_error < 1e-4, "{info:?}");
     assert_eq!(info.reference_torque_n_m, 11.0);
@@ -299,9 +299,9 @@ fn an_fe_table_sets_the_linearised_mesh_stiffness_at_each_roll() {
 #[test]
 fn an_fe_table_sets_the_free_oscillation_frequency() {
     let own_spec = held_pinion_step("");
-    let own = super::run::setup(&own_spec, Trust::Primary).unwrap();
+    let own = super::setup::setup(&own_spec, Trust::Primary).unwrap();
     let fe_spec = with_fe_table(held_pinion_step(""), &[150.0, 170.0, 200.0, 180.0, 160.0]);
-    let fe = super::run::setup(&fe_spec, Trust::Primary).unwrap();
+    let fe = super::setup::setup(&fe_spec, Trust::Primary).unwrap();
     let j2 = own.inertia[1];
     let rb2 = own.mesh_arm;
     let predict = |k: f64| (k * rb2 * rb2 / j2).sqrt() / std::f64::consts::TAU;
@@ -335,7 +335,7 @@ fn an_fe_table_sets_the_free_oscillation_frequency() {
 fn an_fe_table_is_refused_without_load_unread_or_too_soft() {
     let mut no_load = with_fe_table(held_pinion_step(""), &[150.0]);
     no_load.simulation.load_torque = "0".into();
-    let e = super::run::setup(&no_load, Trust::Primary)
+    let e = super::setup::setup(&no_load, Trust::Primary)
         .err()
         .unwrap()
         .to_string();
@@ -348,7 +348,7 @@ fn an_fe_table_is_refused_without_load_unread_or_too_soft() {
         path: "k.csv".into(),
         table: None,
     });
-    let e = super::run::setup(&unread, Trust::Primary)
+    let e = super::setup::setup(&unread, Trust::Primary)
         .err()
         .unwrap()
         .to_string();
@@ -357,7 +357,7 @@ fn an_fe_table_is_refused_without_load_unread_or_too_soft() {
         "{e}"
     );
     let soft = with_fe_table(held_pinion_step(""), &[0.01]);
-    let e = super::run::setup(&soft, Trust::Primary)
+    let e = super::setup::setup(&soft, Trust::Primary)
         .err()
         .unwrap()
         .to_string();

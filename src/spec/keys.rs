@@ -2,9 +2,10 @@
 //! defaults, allowed ranges, meanings and where each value is stored. The
 //! TOML reader, the CSV reader, `--help` and the README table all read it.
 
-use super::build::Draft;
+use super::draft::Draft;
+use super::file_name::FileName;
 use super::types::{
-    BearingMounting, ContactPattern, EndFaces, FileFormats, FileName, LoadUnits, MaterialId,
+    BearingMounting, ContactPattern, EndFaces, FileFormats, LoadUnits, MaterialId,
     Orientation, ProfileKind, ToothSystem,
 };
 

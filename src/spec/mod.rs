@@ -37,7 +37,9 @@
 mod angle;
 mod build;
 mod docs;
+mod draft;
 mod error;
+mod file_name;
 mod flat;
 mod keys;
 mod simulation;

@@ -4,7 +4,7 @@
 //! file that is only generated never fails on them.
 
 use super::error::SpecError;
-use super::types::FileName;
+use super::file_name::FileName;
 use serde::Serialize;
 
 /// What `[simulation]` says. Units as in the file (s, N/mm, N s/mm, mm):

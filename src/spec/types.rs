@@ -1,6 +1,7 @@
 //! The parsed pair specification. Inside these structs lengths are mm and
 //! angles are radians, whatever the file said.
 
+use super::file_name::FileName;
 use serde::Serialize;
 
 /// Everything a parameter file says about one bevel gear pair.
@@ -553,13 +554,6 @@ impl FileName for MaterialId {
             _ => None,
         }
     }
-}
-
-/// An enum written in the file as one of a fixed set of names.
-pub(crate) trait FileName: Sized {
-    /// The names accepted in the file; the same strings serde writes.
-    const NAMES: &'static [&'static str];
-    fn from_name(name: &str) -> Option<Self>;
 }
 
 impl FileName for ToothSystem {

@@ -51,7 +51,7 @@ fn io(path: &Path) -> impl FnOnce(std::io::Error) -> Error + '_ {
 /// Runs the sweep; returns the text to print.
 pub fn run_sweep(o: &SweepOptions) -> Result<String, Error> {
     let started = Instant::now();
-    let text = crate::jobs::input::read_text(&o.file)?;
+    let text = crate::input::read_text(&o.file)?;
     // The base pair (errors with their line), then [sweep] itself.
     let base_spec = crate::spec::parse_toml(&text)?;
     let document: toml::Table = toml::from_str(&text).map_err(|e| SpecError::Syntax {
@@ -206,7 +206,7 @@ fn check_budget(
 /// `simulation.mesh_stiffness = "fe:PATH"` in the base file and a
 /// simulation among the analyses (`simulate`, `multibody`), the table read
 /// once, PATH relative to the parameter file `file`, as `bevelforge
-/// simulate` reads it (`jobs::simulate::read_fe_stiffness`: a missing or
+/// simulate` reads it (`input::read_fe_stiffness`: a missing or
 /// bad table is exit 2 naming key, value and path). Refused before any
 /// point runs when a swept parameter changes the geometry
 /// ([`config::keeps_geometry`]): the table is the base design's FE
@@ -239,7 +239,7 @@ fn fe_table(
         }
         .into());
     }
-    let spec = crate::jobs::simulate::read_fe_stiffness(base.clone(), file)?;
+    let spec = crate::input::read_fe_stiffness(base.clone(), file)?;
     Ok(match spec.simulation.mesh_stiffness {
         Some(crate::spec::MeshStiffness::Fe { table, .. }) => table,
         _ => None,

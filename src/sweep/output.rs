@@ -69,7 +69,7 @@ impl SweepSummary {
         SweepSummary {
             bevelforge: env!("CARGO_PKG_VERSION").into(),
             file: file.display().to_string(),
-            file_sha256: crate::batch::sha256_hex(text.as_bytes()),
+            file_sha256: crate::input::sha256_hex(text.as_bytes()),
             name: name.into(),
             config: config.clone(),
             metrics: config

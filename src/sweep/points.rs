@@ -225,7 +225,7 @@ pub fn evaluate(spec: &PairSpec, config: &SweepConfig) -> Result<Evaluated, Erro
         }
         multibody_stats = Some(stats);
     }
-    let mb = |f: fn(&crate::multibody::simulate::Stats) -> f64| multibody_stats.as_ref().map(f);
+    let mb = |f: fn(&crate::multibody::run::Stats) -> f64| multibody_stats.as_ref().map(f);
     let needs_speed = config.metrics.contains(&Metric::MeshingDuration);
     let duration = match (ratio, spec.load.speed_pinion) {
         (Some(eps), Some(n1)) if n1 > 0.0 => Some(eps * 60.0 / (n1 * z1)),
@@ -285,14 +285,14 @@ fn multibody(
     spec: &PairSpec,
 ) -> Result<
     (
-        crate::multibody::simulate::Stats,
+        crate::multibody::run::Stats,
         Option<crate::multibody::fe_stiffness::FeStiffnessInfo>,
     ),
     Error,
 > {
-    use crate::multibody::simulate::{run_settings, simulate};
+    use crate::multibody::run::{run_settings, simulate};
     let sim = &spec.simulation;
-    let model = crate::multibody::run::setup(spec, Trust::Primary)?;
+    let model = crate::multibody::setup::setup(spec, Trust::Primary)?;
     let (output_step, measure_from, m) = run_settings(spec, &model)?;
     let r = simulate(
         &model,

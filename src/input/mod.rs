@@ -1,5 +1,9 @@
-//! Reading the inputs every job starts from: parameter files and tables,
-//! refused with the file named when they are folders, too big or not UTF-8.
+//! Reading the inputs every job starts from, below the jobs: parameter
+//! files, batch tables ([`table`]) and the FE stiffness table a parameter
+//! file names ([`read_fe_stiffness`]), refused with the file named when they
+//! are folders, too big or not UTF-8.
+
+pub mod table;
 
 use crate::error::Error;
 use crate::spec::PairSpec;
@@ -76,4 +80,35 @@ pub fn require_section(file: &Path, section: &str, command: &str) -> Result<(), 
         key: format!("[{section}] (`{command}` takes its drives, load and duration from it; see templates/seed002_lumped.toml)"),
     }
     .into())
+}
+
+/// Reads the FE stiffness table `simulation.mesh_stiffness = "fe:PATH"`
+/// names (PATH relative to the folder of `input`, the parameter file) into
+/// `spec`; any other value passes unchanged. A missing or unreadable file,
+/// bad columns, or a stiffness that is not finite and positive is an error
+/// naming the key, the value and the path looked at (exit code 2), before
+/// any computation.
+pub fn read_fe_stiffness(mut spec: PairSpec, input: &Path) -> Result<PairSpec, Error> {
+    if let Some(crate::spec::MeshStiffness::Fe { path, table }) =
+        &mut spec.simulation.mesh_stiffness
+    {
+        let file = input.parent().unwrap_or(Path::new("")).join(&*path);
+        let shown = format!("\"fe:{path}\" ({})", file.display());
+        let text = read_text(&file).map_err(|e| crate::spec::SpecError::OutOfRange {
+            key: "simulation.mesh_stiffness".into(),
+            value: format!("{shown}: {e}"),
+            allowed: "the path of a readable FE mesh_stiffness.csv (from `bevelforge fe`), relative to the parameter file".into(),
+        })?;
+        *table = Some(crate::spec::parse_fe_stiffness(&shown, &text)?);
+    }
+    Ok(spec)
+}
+
+/// Lowercase hex of a SHA-256 digest of `bytes`.
+pub(crate) fn sha256_hex(bytes: &[u8]) -> String {
+    use sha2::{Digest, Sha256};
+    Sha256::digest(bytes)
+        .iter()
+        .map(|b| format!("{b:02x}"))
+        .collect()
 }

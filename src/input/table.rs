@@ -6,7 +6,6 @@
 //! or repeated column, TOML syntax) is refused before anything runs. A row
 //! whose values are wrong only fails that row: its error is kept with it.
 
-use super::BatchError;
 use crate::error::Error;
 use crate::spec::{self, PairSpec};
 use std::collections::HashMap;
@@ -54,12 +53,12 @@ pub fn automatic_name(number: usize) -> String {
 /// Reads a `.csv` or `.toml` table. Errors: the file cannot be read
 /// (exit code 2 if missing), or its layout is wrong ([`BatchError::Table`]).
 pub fn read_table(path: &Path) -> Result<Table, Error> {
-    let bytes = crate::jobs::input::read_input_bytes(path)?;
+    let bytes = super::read_input_bytes(path)?;
     let refuse = |message: String| {
-        Error::Batch(BatchError::Table {
+        Error::Table {
             path: path.to_path_buf(),
             message,
-        })
+        }
     };
     let extension = path
         .extension()
