@@ -4,9 +4,9 @@
 
 use crate::design::stated::Trust;
 use crate::error::Error;
+use crate::input::read_spec;
 use crate::jobs;
 use crate::jobs::generate::DEFAULT_TEMPLATE;
-use crate::input::read_spec;
 use clap::{Parser, Subcommand, ValueEnum};
 use std::path::PathBuf;
 

@@ -109,6 +109,14 @@ fn user_caused(e: &std::io::Error) -> bool {
 }
 
 impl Error {
+    /// A bad value of a key or option: [`SpecError::out_of_range`] as an
+    /// [`Error`] (exit code 2).
+    ///
+    /// [`SpecError::out_of_range`]: crate::spec::SpecError::out_of_range
+    pub fn out_of_range(key: &str, value: impl ToString, allowed: &str) -> Error {
+        Error::Spec(crate::spec::SpecError::out_of_range(key, value, allowed))
+    }
+
     /// Process exit code: 2 for bad input, 1 for a failure.
     pub fn exit_code(&self) -> i32 {
         match self {

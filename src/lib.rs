@@ -2,7 +2,7 @@
 //!
 //! Layers, top first; an arrow only points down (a module uses its own
 //! layer and those below it, never one above). The order is ARCHITECTURE.md's
-//! and `tests/layering.rs` checks it; only the (I/O) layers read files, write
+//! and `tests/it/layering.rs` checks it; only the (I/O) layers read files, write
 //! files or print.
 //!
 //! - `cli` (I/O): the command line; hands each subcommand to its job.

@@ -7,7 +7,7 @@
 #
 # The venv holds cadquery-ocp (OpenCascade's Python bindings, the STEP reader
 # of record), trimesh (STL checks) and lib3mf (the 3MF Consortium's reader,
-# for the 3MF checks of tests/exchange.rs). trimesh needs only numpy for what
+# for the 3MF checks of tests/it/exchange.rs). trimesh needs only numpy for what
 # tests/interop/occ_check.py asks of it (load, merge vertices, volume,
 # watertight, winding), so no optional extras are installed.
 #

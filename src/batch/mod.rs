@@ -17,8 +17,8 @@ pub mod shard;
 pub mod stamp;
 pub mod summary;
 
-pub use merge::merge_summaries;
 pub use crate::pair::owned_files;
+pub use merge::merge_summaries;
 pub use run::{run_batch, BatchOptions};
 pub use shard::Shard;
 

@@ -54,11 +54,9 @@ pub fn automatic_name(number: usize) -> String {
 /// (exit code 2 if missing), or its layout is wrong ([`BatchError::Table`]).
 pub fn read_table(path: &Path) -> Result<Table, Error> {
     let bytes = super::read_input_bytes(path)?;
-    let refuse = |message: String| {
-        Error::Table {
-            path: path.to_path_buf(),
-            message,
-        }
+    let refuse = |message: String| Error::Table {
+        path: path.to_path_buf(),
+        message,
     };
     let extension = path
         .extension()

@@ -10,7 +10,7 @@ use crate::kinematics::check::{check_budget, run, CheckOptions, CheckReport};
 use crate::kinematics::mounting::Mounting;
 use crate::kinematics::plot::{contact_path_svg, transmission_error_svg};
 use crate::model::pair_models;
-use crate::spec::{PairSpec, SpecError};
+use crate::spec::PairSpec;
 use std::fmt::Write;
 use std::path::Path;
 
@@ -27,18 +27,10 @@ pub struct CheckRequest {
     pub mounting: Mounting,
 }
 
-fn bad(key: &str, value: String, allowed: &str) -> Error {
-    Error::Spec(SpecError::OutOfRange {
-        key: key.into(),
-        value,
-        allowed: allowed.into(),
-    })
-}
-
 /// Validates the request; every refusal names the option.
 fn validate(r: &CheckRequest) -> Result<(), Error> {
     if !(r.step_deg.is_finite() && r.step_deg > 0.0 && r.step_deg <= 10.0) {
-        return Err(bad(
+        return Err(Error::out_of_range(
             "--step-deg",
             format!("{} deg", r.step_deg),
             "above 0 and at most 10 deg",
@@ -46,7 +38,7 @@ fn validate(r: &CheckRequest) -> Result<(), Error> {
     }
     if let Some(range) = r.range_deg {
         if !(range.is_finite() && range >= r.step_deg && range <= 36_000.0) {
-            return Err(bad(
+            return Err(Error::out_of_range(
                 "--range-deg",
                 format!("{range} deg"),
                 "at least one step and at most 36000 deg",
@@ -54,12 +46,16 @@ fn validate(r: &CheckRequest) -> Result<(), Error> {
         }
     }
     if !(2..=41).contains(&r.rows) {
-        return Err(bad("--rows", r.rows.to_string(), "2 to 41"));
+        return Err(Error::out_of_range("--rows", r.rows.to_string(), "2 to 41"));
     }
     r.mounting.check_errors()?;
     let phase = r.mounting.phase.to_degrees();
     if !(phase.is_finite() && phase.abs() <= 360.0) {
-        return Err(bad("--phase", format!("{phase} deg"), "-360 to 360 deg"));
+        return Err(Error::out_of_range(
+            "--phase",
+            format!("{phase} deg"),
+            "-360 to 360 deg",
+        ));
     }
     Ok(())
 }

@@ -18,7 +18,7 @@ use crate::fe::results::{read_position, FePositionResult};
 use crate::fe::{dat, frd};
 use crate::kinematics::Mounting;
 use crate::model::pair_models;
-use crate::spec::{PairSpec, SpecError};
+use crate::spec::PairSpec;
 use serde::Serialize;
 use std::fmt::Write;
 use std::path::Path;
@@ -58,21 +58,13 @@ pub const RAMP_INCREMENTS: usize = 2;
 /// file's speed).
 pub const MAX_DYNAMIC_POSITIONS: usize = 10_000;
 
-fn bad(key: &str, value: String, allowed: &str) -> Error {
-    Error::Spec(SpecError::OutOfRange {
-        key: key.into(),
-        value,
-        allowed: allowed.into(),
-    })
-}
-
 /// Parses `--mesh`.
 pub fn parse_level(s: &str) -> Result<Level, Error> {
     match s {
         "coarse" => Ok(Level::Coarse),
         "medium" => Ok(Level::Medium),
         "fine" => Ok(Level::Fine),
-        _ => Err(bad("--mesh", s.into(), "coarse, medium or fine")),
+        _ => Err(Error::out_of_range("--mesh", s, "coarse, medium or fine")),
     }
 }
 
@@ -89,18 +81,22 @@ fn validate(r: &FeRequest) -> Result<(), Error> {
     // only the first is, and K sets the transient's output increment.
     if r.dynamic {
         if !(1..=MAX_DYNAMIC_POSITIONS).contains(&r.positions) {
-            return Err(bad(
+            return Err(Error::out_of_range(
                 "--positions",
                 r.positions.to_string(),
                 &format!("1 to {MAX_DYNAMIC_POSITIONS} with --dynamic"),
             ));
         }
     } else if !(1..=24).contains(&r.positions) {
-        return Err(bad("--positions", r.positions.to_string(), "1 to 24"));
+        return Err(Error::out_of_range(
+            "--positions",
+            r.positions.to_string(),
+            "1 to 24",
+        ));
     }
     if let Some(roll) = r.roll_deg {
         if !(roll.is_finite() && roll.abs() <= 360.0) {
-            return Err(bad(
+            return Err(Error::out_of_range(
                 "--roll",
                 roll.to_string(),
                 "a pinion roll of -360 to 360 degrees",
@@ -108,24 +104,36 @@ fn validate(r: &FeRequest) -> Result<(), Error> {
         }
     }
     if !(1..=7).contains(&r.teeth) {
-        return Err(bad("--teeth", r.teeth.to_string(), "1 to 7"));
+        return Err(Error::out_of_range(
+            "--teeth",
+            r.teeth.to_string(),
+            "1 to 7",
+        ));
     }
     r.mounting.check_errors()?;
     if let Some(mu) = r.friction {
         if !(0.0..=0.5).contains(&mu) {
-            return Err(bad("--friction", mu.to_string(), "0 to 0.5"));
+            return Err(Error::out_of_range(
+                "--friction",
+                mu.to_string(),
+                "0 to 0.5",
+            ));
         }
     }
     if let Some(n) = r.dynamic_increments {
         if !r.dynamic {
-            return Err(bad(
+            return Err(Error::out_of_range(
                 "--dynamic-increments",
                 n.to_string(),
                 "only with --dynamic",
             ));
         }
         if !(1..=240).contains(&n) {
-            return Err(bad("--dynamic-increments", n.to_string(), "1 to 240"));
+            return Err(Error::out_of_range(
+                "--dynamic-increments",
+                n.to_string(),
+                "1 to 240",
+            ));
         }
     }
     let per_solve = 2 * r.teeth * r.level.elements_per_tooth();
@@ -136,7 +144,7 @@ fn validate(r: &FeRequest) -> Result<(), Error> {
         let incs = RAMP_INCREMENTS + r.dynamic_increments.unwrap_or(r.positions);
         let work = (incs + 1) * per_solve;
         if work > ELEMENT_BUDGET {
-            return Err(bad(
+            return Err(Error::out_of_range(
                 "--dynamic",
                 format!(
                     "({RAMP_INCREMENTS} start + {} increments + 1 static solve) x 2 x {} teeth x {} elements ({} mesh) = {work} elements",
@@ -152,7 +160,7 @@ fn validate(r: &FeRequest) -> Result<(), Error> {
     }
     let work = r.positions * per_solve;
     if work > ELEMENT_BUDGET {
-        return Err(bad(
+        return Err(Error::out_of_range(
             "--positions x --teeth x --mesh",
             format!(
                 "{} positions x 2 x {} teeth x {} elements ({} mesh) = {work} elements",
@@ -324,7 +332,7 @@ pub fn fe_job(spec: &PairSpec, trust: Trust, req: &FeRequest, out: &Path) -> Res
         rolls.len()
     };
     if per_position * solves > ELEMENT_BUDGET {
-        return Err(bad(
+        return Err(Error::out_of_range(
             if req.dynamic {
                 "--dynamic"
             } else {

@@ -20,28 +20,20 @@ pub struct LtcaRequest {
     pub opts: Options,
 }
 
-fn bad(key: &str, value: String, allowed: &str) -> Error {
-    Error::Spec(SpecError::OutOfRange {
-        key: key.into(),
-        value,
-        allowed: allowed.into(),
-    })
-}
-
 /// Parses `--grid NXxNY` (e.g. `40x20`).
 pub fn parse_grid(s: &str) -> Result<(usize, usize), Error> {
     let allowed = "ALONGxACROSS, 4 to 200 cells along the face and 4 to 100 across (e.g. 40x20)";
     let mut it = s.split(['x', 'X']);
     let (a, b) = (it.next(), it.next());
     if it.next().is_some() {
-        return Err(bad("--grid", s.into(), allowed));
+        return Err(Error::out_of_range("--grid", s, allowed));
     }
     match (
         a.and_then(|v| v.trim().parse::<usize>().ok()),
         b.and_then(|v| v.trim().parse::<usize>().ok()),
     ) {
         (Some(nx), Some(ny)) if (4..=200).contains(&nx) && (4..=100).contains(&ny) => Ok((nx, ny)),
-        _ => Err(bad("--grid", s.into(), allowed)),
+        _ => Err(Error::out_of_range("--grid", s, allowed)),
     }
 }
 
@@ -56,11 +48,15 @@ pub const MAX_WORK: f64 = 4.0e8;
 
 fn validate(o: &Options) -> Result<(), Error> {
     if !(1..=720).contains(&o.positions) {
-        return Err(bad("--positions", o.positions.to_string(), "1 to 720"));
+        return Err(Error::out_of_range(
+            "--positions",
+            o.positions.to_string(),
+            "1 to 720",
+        ));
     }
     let cells = o.cells_along * o.cells_across;
     if cells > MAX_CELLS {
-        return Err(bad(
+        return Err(Error::out_of_range(
             "--grid",
             format!("{}x{} ({cells} cells)", o.cells_along, o.cells_across),
             &format!("at most {MAX_CELLS} cells per tooth pair"),

@@ -6,7 +6,6 @@ use crate::meshcheck::{
     clearance_sweep, pitch_asymmetry, step_text_mesh, MeshCheckError, MeshCheckOptions,
     MeshClearance, TriangleMesh,
 };
-use crate::spec::SpecError;
 use std::fmt::Write;
 use std::path::{Path, PathBuf};
 
@@ -19,14 +18,6 @@ fn read_step_mesh(path: &Path, tol: f64) -> Result<TriangleMesh, MeshCheckError>
         what: e.to_string(),
     })?;
     step_text_mesh(&path.display().to_string(), &text, tol)
-}
-
-fn bad(key: &str, value: String, allowed: &str) -> Error {
-    Error::Spec(SpecError::OutOfRange {
-        key: key.into(),
-        value,
-        allowed: allowed.into(),
-    })
 }
 
 /// What the user gave, in file units (deg, mm).
@@ -50,7 +41,7 @@ pub struct MeshCheckRequest {
 
 fn parse_teeth(s: &str) -> Result<(u32, u32), Error> {
     let err = || {
-        bad(
+        Error::out_of_range(
             "--teeth",
             s.to_string(),
             "Z1:Z2 with whole numbers from 5 to 400, e.g. 17:35",
@@ -75,24 +66,28 @@ const MAX_ASYMMETRY: f64 = 0.1;
 pub fn mesh_check_job(r: &MeshCheckRequest, out: &Path) -> Result<String, Error> {
     let (z1, z2) = parse_teeth(&r.teeth)?;
     if !(r.shaft_angle_deg.is_finite() && (1.0..=179.0).contains(&r.shaft_angle_deg)) {
-        return Err(bad(
+        return Err(Error::out_of_range(
             "--shaft-angle",
             format!("{} deg", r.shaft_angle_deg),
             "1 to 179 deg",
         ));
     }
     if !(r.tolerance.is_finite() && (0.0005..=0.5).contains(&r.tolerance)) {
-        return Err(bad(
+        return Err(Error::out_of_range(
             "--tolerance",
             format!("{} mm", r.tolerance),
             "0.0005 to 0.5 mm",
         ));
     }
     if !(1..=10_000).contains(&r.positions) {
-        return Err(bad("--positions", r.positions.to_string(), "1 to 10000"));
+        return Err(Error::out_of_range(
+            "--positions",
+            r.positions.to_string(),
+            "1 to 10000",
+        ));
     }
     if !(r.phase_deg.is_finite() && r.phase_deg.abs() <= 360.0) {
-        return Err(bad(
+        return Err(Error::out_of_range(
             "--phase",
             format!("{} deg", r.phase_deg),
             "-360 to 360 deg",
@@ -100,12 +95,18 @@ pub fn mesh_check_job(r: &MeshCheckRequest, out: &Path) -> Result<String, Error>
     }
     let range = match r.range_deg {
         Some(d) if d.is_finite() && (0.0..=36_000.0).contains(&d) => d.to_radians(),
-        Some(d) => return Err(bad("--range-deg", format!("{d} deg"), "0 to 36000 deg")),
+        Some(d) => {
+            return Err(Error::out_of_range(
+                "--range-deg",
+                format!("{d} deg"),
+                "0 to 36000 deg",
+            ))
+        }
         None => std::f64::consts::TAU / z1 as f64,
     };
     let read = |p: &PathBuf| {
         read_step_mesh(p, r.tolerance).map_err(|e| match p.exists() {
-            true => bad(
+            true => Error::out_of_range(
                 "--step",
                 p.display().to_string(),
                 &format!("a readable STEP solid ({e})"),
@@ -128,7 +129,7 @@ pub fn mesh_check_job(r: &MeshCheckRequest, out: &Path) -> Result<String, Error>
             .into_iter()
             .find(|k| pitch_asymmetry(mesh, k * z, gap).unwrap_or(1.0) <= MAX_ASYMMETRY);
         if let Some(k) = finer {
-            return Err(bad(
+            return Err(Error::out_of_range(
                 "--teeth",
                 r.teeth.clone(),
                 &format!(
@@ -140,7 +141,7 @@ pub fn mesh_check_job(r: &MeshCheckRequest, out: &Path) -> Result<String, Error>
             ));
         }
         if moved > MAX_ASYMMETRY {
-            return Err(bad(
+            return Err(Error::out_of_range(
                 "--teeth",
                 r.teeth.clone(),
                 &format!(
@@ -164,7 +165,7 @@ pub fn mesh_check_job(r: &MeshCheckRequest, out: &Path) -> Result<String, Error>
         .iter()
         .copied()
         .min_by(|x, y| x.distance.total_cmp(&y.distance))
-        .ok_or_else(|| bad("--positions", r.positions.to_string(), "at least 1"))?;
+        .ok_or_else(|| Error::out_of_range("--positions", r.positions.to_string(), "at least 1"))?;
     let mut csv = String::from("pinion_roll_rad,distance_mm\n");
     for c in &sweep {
         let _ = writeln!(csv, "{:.9},{:.6}", c.pinion_roll, c.distance);

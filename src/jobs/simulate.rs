@@ -3,13 +3,13 @@
 //! writes OUT/NAME/simulate/{lumped.json, lumped.csv, mesh_force.svg,
 //! sweep.csv, sweep.svg}.
 
+use super::sim_folder::write_sim_outputs;
 use crate::design::stated::Trust;
 use crate::dynamics::lumped::{LumpedModel, LumpedState};
 use crate::dynamics::plot::{force_svg, sweep_svg};
 use crate::dynamics::run::{max_speed, method, simulate_partial, LumpedRun};
 use crate::dynamics::setup::{setup, LumpedSetup};
 use crate::dynamics::sweep::{sweep, SweepPoint, SweepRange};
-use super::sim_folder::write_sim_outputs;
 use crate::error::Error;
 use crate::export::csv_text;
 use crate::simcore::budget::check_min_step;

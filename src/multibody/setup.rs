@@ -17,8 +17,8 @@
 
 use super::bearings::{BearingInfo, Bearings, MultibodyState, STATE_LEN, U, V};
 use super::bodies::Bodies;
-use super::contact::{Contact, ContactState, ContactTable, Motion};
 use super::contact::StiffnessScale;
+use super::contact::{Contact, ContactState, ContactTable, Motion};
 use super::fe_stiffness::FeStiffnessInfo;
 use super::forces::{hertz_stiffness, ForceLaw};
 use super::friction::Friction;
@@ -137,14 +137,6 @@ pub struct MultibodyModel {
     pub damping_rate: f64,
 }
 
-fn bad(key: &str, value: String, allowed: &str) -> SpecError {
-    SpecError::OutOfRange {
-        key: key.into(),
-        value,
-        allowed: allowed.into(),
-    }
-}
-
 /// Builds the model of `spec` in the nominal mounting.
 pub fn setup(spec: &PairSpec, trust: Trust) -> Result<MultibodyModel, Error> {
     setup_mounted(spec, trust, &Mounting::default())
@@ -160,7 +152,7 @@ pub fn setup_mounted(
     let sim = &spec.simulation;
     let drives = crate::simcore::drives::drives(sim)?;
     if sim.contact_slices.fract() != 0.0 {
-        return Err(bad(
+        return Err(SpecError::out_of_range(
             "simulation.contact_slices",
             sim.contact_slices.to_string(),
             "a whole number from 2 to 41",
@@ -344,7 +336,7 @@ pub fn setup_mounted(
                 "the Hertz value".to_string(),
             ),
         };
-        return Err(bad(
+        return Err(SpecError::out_of_range(
             key,
             value,
             &format!(
@@ -383,7 +375,7 @@ fn fe_table(
         });
     };
     if largest <= 0.0 {
-        return Err(bad(
+        return Err(SpecError::out_of_range(
             "simulation.mesh_stiffness",
             format!("{shown} with no load on the mesh (simulation.load_torque is 0 all through the run)"),
             "a run with a load: the multibody contact's stiffness depends on the load, and the FE table sets it at the run's largest mesh torque; give simulation.load_torque, or drop mesh_stiffness",

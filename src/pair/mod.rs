@@ -98,4 +98,3 @@ pub fn gear_axis_in_pair_frame(design: &PairDesign) -> Vector3 {
     let m = gear_placement(design);
     Vector3::new(m[2][0], m[2][1], m[2][2])
 }
-

@@ -114,6 +114,19 @@ pub enum SpecError {
     },
 }
 
+impl SpecError {
+    /// [`SpecError::OutOfRange`] for `key` (a dotted key or an option such
+    /// as `--grid`), the value as given and what is allowed: the one
+    /// constructor every refusal of a bad value goes through.
+    pub fn out_of_range(key: &str, value: impl ToString, allowed: &str) -> SpecError {
+        SpecError::OutOfRange {
+            key: key.into(),
+            value: value.to_string(),
+            allowed: allowed.into(),
+        }
+    }
+}
+
 /// Longest user text echoed whole in a message, characters.
 const ECHO_CHARS: usize = 80;
 

@@ -5,8 +5,8 @@
 use super::draft::Draft;
 use super::file_name::FileName;
 use super::types::{
-    BearingMounting, ContactPattern, EndFaces, FileFormats, LoadUnits, MaterialId,
-    Orientation, ProfileKind, ToothSystem,
+    BearingMounting, ContactPattern, EndFaces, FileFormats, LoadUnits, MaterialId, Orientation,
+    ProfileKind, ToothSystem,
 };
 
 /// One known key.

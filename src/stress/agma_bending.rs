@@ -16,7 +16,7 @@
 //! face width and the mean-to-outer module (C.43M).
 //!
 //! Two readings differ from the transcription, both from the construction
-//! the equations describe (docs/agma-bending-factor-j.md gives the
+//! the equations describe (docs/src/theory/agma-bending-factor-j.md gives the
 //! derivation and the numbers):
 //!
 //! - the critical section's half thickness is s_N = r sin(zeta) - g_zb -

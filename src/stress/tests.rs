@@ -272,7 +272,7 @@ fn gleason_pair(z1: u32, z2: u32, rt: f64) -> PairSpec {
 /// +-0.013. The transcription as written gives 0.650 at 25:25; with s_N
 /// corrected but h_N measured to the pitch circle, -0.008 at 20 teeth
 /// drifting to -0.062 at 100, and +0.026 to +0.034 (pinions), -0.014 to
-/// -0.028 (gears) on the ratio pairs (docs/agma-bending-factor-j.md).
+/// -0.028 (gears) on the ratio pairs (docs/src/theory/agma-bending-factor-j.md).
 #[test]
 fn agma_j_computed_follows_the_chart_for_gleason_pairs() {
     // (pinion, gear, chart J of the pinion, chart J of the gear, tolerance).

@@ -230,14 +230,6 @@ impl SweepConfig {
     }
 }
 
-fn bad(key: &str, value: impl ToString, allowed: &str) -> SpecError {
-    SpecError::OutOfRange {
-        key: key.into(),
-        value: value.to_string(),
-        allowed: allowed.into(),
-    }
-}
-
 fn wrong(key: &str, expected: &'static str, found: &Value) -> SpecError {
     SpecError::WrongType {
         key: key.into(),
@@ -250,7 +242,7 @@ fn number(key: &str, v: &Value) -> Result<f64, SpecError> {
     match v {
         Value::Integer(i) => Ok(*i as f64),
         Value::Float(f) if f.is_finite() => Ok(*f),
-        Value::Float(f) => Err(bad(key, f, "a finite number")),
+        Value::Float(f) => Err(SpecError::out_of_range(key, f, "a finite number")),
         other => Err(wrong(key, "a number", other)),
     }
 }
@@ -273,7 +265,8 @@ fn metric_names() -> String {
 }
 
 fn metric(key: &str, name: &str) -> Result<Metric, SpecError> {
-    Metric::from_name(name).ok_or_else(|| bad(key, format!("\"{name}\""), &metric_names()))
+    Metric::from_name(name)
+        .ok_or_else(|| SpecError::out_of_range(key, format!("\"{name}\""), &metric_names()))
 }
 
 const SWEEP_KEYS: &[&str] = &[
@@ -337,7 +330,7 @@ pub fn read(document: &toml::Table) -> Result<Option<SweepConfig>, SpecError> {
                     "simulate" => a.simulate = true,
                     "multibody" => a.multibody = true,
                     _ => {
-                        return Err(bad(
+                        return Err(SpecError::out_of_range(
                             "sweep.analyses",
                             format!("\"{n}\""),
                             "check, stress, simulate, multibody",
@@ -371,7 +364,7 @@ pub fn read(document: &toml::Table) -> Result<Option<SweepConfig>, SpecError> {
         }
     };
     if metrics.is_empty() {
-        return Err(bad(
+        return Err(SpecError::out_of_range(
             "sweep.metrics",
             "[]",
             &format!("one or more of {}", metric_names()),
@@ -382,7 +375,11 @@ pub fn read(document: &toml::Table) -> Result<Option<SweepConfig>, SpecError> {
         Some(v) => {
             let d = number("sweep.degree", v)?;
             if !(d.fract() == 0.0 && (1.0..=4.0).contains(&d)) {
-                return Err(bad("sweep.degree", d, "a whole number 1 to 4"));
+                return Err(SpecError::out_of_range(
+                    "sweep.degree",
+                    d,
+                    "a whole number 1 to 4",
+                ));
             }
             d as u32
         }
@@ -400,7 +397,7 @@ pub fn read(document: &toml::Table) -> Result<Option<SweepConfig>, SpecError> {
         Some(v) => {
             let n = number("sweep.check_mesh_periods", v)?;
             if !(n.fract() == 0.0 && (1.0..=100.0).contains(&n)) {
-                return Err(bad(
+                return Err(SpecError::out_of_range(
                     "sweep.check_mesh_periods",
                     n,
                     "a whole number 1 to 100",
@@ -414,7 +411,7 @@ pub fn read(document: &toml::Table) -> Result<Option<SweepConfig>, SpecError> {
         Some(v) => {
             let s = number("sweep.check_step_deg", v)?;
             if !(s > 0.0 && s <= 2.0) {
-                return Err(bad(
+                return Err(SpecError::out_of_range(
                     "sweep.check_step_deg",
                     format!("{s} deg"),
                     "above 0 and at most 2 deg",
@@ -442,7 +439,7 @@ pub fn read(document: &toml::Table) -> Result<Option<SweepConfig>, SpecError> {
                 }
             }
             if out.len() < 2 {
-                return Err(bad(
+                return Err(SpecError::out_of_range(
                     "sweep.pareto",
                     format!("{} metric(s)", out.len()),
                     "two or more metrics",
@@ -463,7 +460,7 @@ pub fn read(document: &toml::Table) -> Result<Option<SweepConfig>, SpecError> {
         pareto,
     };
     if config.point_count() > MAX_POINTS {
-        return Err(bad(
+        return Err(SpecError::out_of_range(
             "sweep.parameter",
             format!("{} points", config.point_count()),
             &format!("at most {MAX_POINTS} points (the product of the grid sizes)"),
@@ -489,7 +486,7 @@ fn check_fraction(key: &str, f: f64) -> Result<(), SpecError> {
     if f > 0.0 && f <= 0.5 {
         Ok(())
     } else {
-        Err(bad(
+        Err(SpecError::out_of_range(
             key,
             f,
             "above 0 and at most 0.5 (b <= Re/3 is the usual rule: 0.333)",
@@ -508,7 +505,7 @@ fn read_parameters(v: Option<&Value>) -> Result<Vec<Parameter>, SpecError> {
         return Err(wrong(key, "an array of tables ([[sweep.parameter]])", v));
     };
     if items.is_empty() || items.len() > 3 {
-        return Err(bad(
+        return Err(SpecError::out_of_range(
             key,
             format!("{} parameters", items.len()),
             "one to three [[sweep.parameter]] tables",
@@ -535,7 +532,7 @@ fn read_parameters(v: Option<&Value>) -> Result<Vec<Parameter>, SpecError> {
         };
         check_parameter_key(&name)?;
         if out.iter().any(|p| p.key == name) {
-            return Err(bad(
+            return Err(SpecError::out_of_range(
                 "sweep.parameter.key",
                 format!("\"{name}\""),
                 "each key swept once",
@@ -551,7 +548,11 @@ fn read_parameters(v: Option<&Value>) -> Result<Vec<Parameter>, SpecError> {
                     .map(|x| number("sweep.parameter.values", x))
                     .collect::<Result<Vec<f64>, _>>()?;
                 if vals.is_empty() {
-                    return Err(bad("sweep.parameter.values", "[]", "one or more numbers"));
+                    return Err(SpecError::out_of_range(
+                        "sweep.parameter.values",
+                        "[]",
+                        "one or more numbers",
+                    ));
                 }
                 vals
             }
@@ -581,14 +582,14 @@ fn read_parameters(v: Option<&Value>) -> Result<Vec<Parameter>, SpecError> {
 /// from, from + step, ..., to (to must be reached within 1e-9 of a step).
 fn grid(name: &str, from: f64, to: f64, step: f64) -> Result<Vec<f64>, SpecError> {
     if step.is_nan() || step <= 0.0 {
-        return Err(bad(
+        return Err(SpecError::out_of_range(
             &format!("sweep.parameter.step ({name})"),
             step,
             "above 0",
         ));
     }
     if to < from {
-        return Err(bad(
+        return Err(SpecError::out_of_range(
             &format!("sweep.parameter.to ({name})"),
             to,
             &format!("at least from = {from}"),
@@ -596,7 +597,7 @@ fn grid(name: &str, from: f64, to: f64, step: f64) -> Result<Vec<f64>, SpecError
     }
     let n = (to - from) / step;
     if n.is_nan() || n > MAX_POINTS as f64 {
-        return Err(bad(
+        return Err(SpecError::out_of_range(
             &format!("sweep.parameter.from, sweep.parameter.to, sweep.parameter.step ({name})"),
             format!("from {from} to {to} in steps of {step}"),
             &format!("at most {MAX_POINTS} values ((to - from) / step + 1)"),
@@ -604,7 +605,7 @@ fn grid(name: &str, from: f64, to: f64, step: f64) -> Result<Vec<f64>, SpecError
     }
     let whole = n.round();
     if (n - whole).abs() > 1e-9 * n.max(1.0) {
-        return Err(bad(
+        return Err(SpecError::out_of_range(
             &format!("sweep.parameter.step ({name})"),
             step,
             &format!("a step that divides to - from = {} evenly", to - from),
@@ -644,14 +645,14 @@ fn check_parameter_key(name: &str) -> Result<(), SpecError> {
         return Ok(());
     }
     crate::spec::check_key(name).map_err(|_| {
-        bad(
+        SpecError::out_of_range(
             "sweep.parameter.key",
             format!("\"{name}\""),
             "a numeric pair-file key (see `bevelforge keys`, e.g. pair.shaft_angle) or pitch_diameter_pinion, face_width_fraction, load_torque, shaft_angle_supplement",
         )
     })?;
     if !crate::spec::is_numeric_key(name) {
-        return Err(bad(
+        return Err(SpecError::out_of_range(
             "sweep.parameter.key",
             format!("\"{name}\""),
             "a key that takes a number (this one takes a name, a choice or a flag; see `bevelforge keys`)",
@@ -662,7 +663,7 @@ fn check_parameter_key(name: &str) -> Result<(), SpecError> {
         && !name.starts_with("simulation.mesh")
         && name != "simulation.duration"
     {
-        return Err(bad(
+        return Err(SpecError::out_of_range(
             "sweep.parameter.key",
             format!("\"{name}\""),
             "a numeric key: sweep the load with the derived parameter load_torque",
@@ -720,7 +721,7 @@ fn read_objectives(v: Option<&Value>, metrics: &[Metric]) -> Result<Vec<Objectiv
             });
         }
         if out.iter().any(|o| o.metric == m) {
-            return Err(bad(
+            return Err(SpecError::out_of_range(
                 "sweep.objective.metric",
                 format!("\"{}\"", m.name()),
                 "each metric once",
@@ -730,14 +731,24 @@ fn read_objectives(v: Option<&Value>, metrics: &[Metric]) -> Result<Vec<Objectiv
             None => m.default_goal(),
             Some(Value::String(s)) if s == "min" => Goal::Min,
             Some(Value::String(s)) if s == "max" => Goal::Max,
-            Some(other) => return Err(bad("sweep.objective.goal", other, "\"min\" or \"max\"")),
+            Some(other) => {
+                return Err(SpecError::out_of_range(
+                    "sweep.objective.goal",
+                    other,
+                    "\"min\" or \"max\"",
+                ))
+            }
         };
         let weight = match t.get("weight") {
             None => 1.0,
             Some(w) => {
                 let w = number("sweep.objective.weight", w)?;
                 if !(w > 0.0 && w <= 1e6) {
-                    return Err(bad("sweep.objective.weight", w, "above 0 and at most 1e6"));
+                    return Err(SpecError::out_of_range(
+                        "sweep.objective.weight",
+                        w,
+                        "above 0 and at most 1e6",
+                    ));
                 }
                 w
             }

@@ -1,4 +1,4 @@
-"""Independent readers of bevelforge's exchange files, for tests/exchange.rs.
+"""Independent readers of bevelforge's exchange files, for tests/it/exchange.rs.
 
 Each sub-command reads one kind of file with a reader bevelforge has no part
 in and prints one JSON object of what it found:

@@ -9,14 +9,12 @@ use std::collections::BTreeSet;
 use std::path::{Path, PathBuf};
 use std::process::Output;
 
-mod common;
+use crate::helpers::{bevelforge, repo, scratch};
 
-use common::{bevelforge, repo};
-
-fn scratch(tag: &str) -> PathBuf {
-    common::scratch("batch-tests", tag)
-}
 use std::time::SystemTime;
+
+/// Where this file's scratch folders go, under target/.
+const SUITE: &str = "batch-tests";
 
 fn stderr(out: &Output) -> String {
     String::from_utf8_lossy(&out.stderr).into_owned()
@@ -72,7 +70,7 @@ fn good_row(name: &str, z1: u32, z2: u32, m: f64) -> String {
 
 #[test]
 fn fifty_rows_with_five_bad_ones() {
-    let dir = scratch("fifty");
+    let dir = scratch(SUITE, "fifty");
     let mut table = String::from(HEADER);
     // 1-based row number -> (field the error must name)
     let bad: [(usize, &str, &str); 5] = [
@@ -192,7 +190,7 @@ fn fifty_rows_with_five_bad_ones() {
 
 #[test]
 fn the_toml_list_form() {
-    let dir = scratch("toml");
+    let dir = scratch(SUITE, "toml");
     let table = r#"
 [[row]]
 name = "first"
@@ -290,7 +288,7 @@ fn mtimes_and_bytes(dir: &Path) -> Vec<(PathBuf, SystemTime, Vec<u8>)> {
 
 #[test]
 fn resume_skips_what_is_up_to_date() {
-    let dir = scratch("resume");
+    let dir = scratch(SUITE, "resume");
     let mut table = String::from(HEADER);
     for (i, (z1, z2)) in [(12, 15), (13, 17), (14, 19), (15, 21)]
         .into_iter()
@@ -386,7 +384,7 @@ fn resume_skips_what_is_up_to_date() {
 
 #[test]
 fn shards_cover_every_row_once_and_merge_into_the_whole() {
-    let dir = scratch("shard");
+    let dir = scratch(SUITE, "shard");
     let mut table = String::from(HEADER);
     for row in 1..=8u32 {
         table.push_str(&good_row(&format!("s{row}"), 12 + row % 4, 14 + row, 1.5));
@@ -472,7 +470,7 @@ fn shards_cover_every_row_once_and_merge_into_the_whole() {
 
 #[test]
 fn an_unreadable_table_exits_2_naming_the_column() {
-    let dir = scratch("unreadable");
+    let dir = scratch(SUITE, "unreadable");
     std::fs::write(
         dir.join("t.csv"),
         "name,pair.teeth_pinion,pair.teeth_gear,pair.modul,pair.face_width\na,17,35,3,12\n",
@@ -504,7 +502,7 @@ fn an_unreadable_table_exits_2_naming_the_column() {
 
 #[test]
 fn the_example_tables_build() {
-    let dir = scratch("examples");
+    let dir = scratch(SUITE, "examples");
     for (table, rows_expected) in [("batch_example.csv", 6), ("batch_example.toml", 4)] {
         let path = repo().join("templates").join(table);
         let out_dir = format!("out-{table}");

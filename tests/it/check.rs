@@ -1,12 +1,10 @@
 //! `bevelforge check` as a user runs it.
 
-mod common;
-
-use common::repo;
+use crate::helpers::repo;
 use std::path::PathBuf;
 
 fn run(tag: &str, args: &[&str]) -> (std::process::Output, PathBuf) {
-    common::run_into(&common::scratch("check-tests", tag), args)
+    crate::helpers::run_into(&crate::helpers::scratch("check-tests", tag), args)
 }
 
 #[test]

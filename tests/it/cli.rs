@@ -2,39 +2,21 @@
 //! naming the field, its value and what is allowed, exit code 2 and no output;
 //! good input gives the same bytes every time.
 
-mod common;
-
-use common::{bevelforge, files_under, repo};
+use crate::helpers::{bevelforge, files_under, refused, repo, scratch, template};
 use std::path::PathBuf;
 
-fn scratch(tag: &str) -> PathBuf {
-    common::scratch("cli-tests", tag)
-}
+/// Where this file's scratch folders go, under target/.
+const SUITE: &str = "cli-tests";
 
 fn seed001() -> String {
-    std::fs::read_to_string(repo().join("templates/seed001_17x35.toml")).unwrap()
+    template("seed001_17x35.toml")
 }
 
 /// Generates `text` and asserts a refusal whose message holds every `needle`.
 fn assert_refused(tag: &str, text: &str, needles: &[&str]) {
-    let dir = scratch(tag);
+    let dir = scratch(SUITE, tag);
     std::fs::write(dir.join("spec.toml"), text).unwrap();
-    let out = bevelforge(&["generate", "spec.toml", "--out", "out"], &dir);
-    let err = String::from_utf8_lossy(&out.stderr);
-    assert_eq!(
-        out.status.code(),
-        Some(2),
-        "{tag}: exit code; stderr: {err}"
-    );
-    for n in needles {
-        assert!(err.contains(n), "{tag}: message lacks {n:?}: {err}");
-    }
-    assert!(!err.contains("panicked"), "{tag}: panic: {err}");
-    assert!(
-        files_under(&dir.join("out")).is_empty(),
-        "{tag}: output written: {:?}",
-        files_under(&dir.join("out"))
-    );
+    refused(&dir, &["generate", "spec.toml", "--out", "out"], needles);
 }
 
 fn with(line_from: &str, line_to: &str) -> String {
@@ -87,7 +69,7 @@ fn a_face_width_beyond_the_cone_distance_is_refused() {
 
 #[test]
 fn a_face_width_beyond_a_third_of_the_cone_distance_warns_and_builds() {
-    let dir = scratch("warn_face");
+    let dir = scratch(SUITE, "warn_face");
     std::fs::write(
         dir.join("spec.toml"),
         with("face_width = 12.0", "face_width = 20.0"),
@@ -152,7 +134,7 @@ fn a_malformed_angle_is_refused() {
 
 #[test]
 fn a_missing_file_is_refused() {
-    let dir = scratch("missing");
+    let dir = scratch(SUITE, "missing");
     let out = bevelforge(&["generate", "nowhere.toml", "--out", "out"], &dir);
     assert_eq!(out.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&out.stderr).contains("nowhere.toml"));
@@ -161,7 +143,7 @@ fn a_missing_file_is_refused() {
 
 #[test]
 fn a_bad_run_leaves_an_earlier_good_folder_whole() {
-    let dir = scratch("stale");
+    let dir = scratch(SUITE, "stale");
     std::fs::write(dir.join("spec.toml"), seed001()).unwrap();
     assert!(bevelforge(&["generate", "spec.toml", "--out", "out"], &dir)
         .status
@@ -186,7 +168,7 @@ fn a_bad_run_leaves_an_earlier_good_folder_whole() {
 
 #[test]
 fn the_same_input_gives_the_same_bytes() {
-    let dir = scratch("determinism");
+    let dir = scratch(SUITE, "determinism");
     std::fs::write(dir.join("spec.toml"), seed001()).unwrap();
     for out in ["a", "b"] {
         let o = bevelforge(&["generate", "spec.toml", "--out", out], &dir);
@@ -207,7 +189,7 @@ fn the_same_input_gives_the_same_bytes() {
 
 #[test]
 fn generate_without_a_file_builds_the_documented_default() {
-    let dir = scratch("default");
+    let dir = scratch(SUITE, "default");
     let o = bevelforge(&["generate", "--out", "out"], &dir);
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     for f in [
@@ -226,7 +208,7 @@ fn generate_without_a_file_builds_the_documented_default() {
 
 #[test]
 fn ascii_stl_is_written_on_request() {
-    let dir = scratch("ascii");
+    let dir = scratch(SUITE, "ascii");
     let o = bevelforge(
         &[
             "generate",
@@ -257,7 +239,7 @@ fn ascii_stl_is_written_on_request() {
 
 #[test]
 fn a_bad_stl_tolerance_is_refused() {
-    let dir = scratch("tol");
+    let dir = scratch(SUITE, "tol");
     let o = bevelforge(&["generate", "--out", "out", "--stl-tolerance", "0"], &dir);
     assert_eq!(o.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&o.stderr).contains("--stl-tolerance"));
@@ -303,7 +285,7 @@ fn a_pinion_at_the_undercut_limit_builds_with_a_certified_fit() {
         .replace("pressure_angle = 25 ", "pressure_angle = 20 ")
         .replace("bore = 25.0                 # mm", "bore = 14.0")
         .replace("hub_diameter = 45.0\n", "");
-    let dir = scratch("undercut_limit");
+    let dir = scratch(SUITE, "undercut_limit");
     std::fs::write(dir.join("spec.toml"), text).unwrap();
     let out = bevelforge(&["generate", "spec.toml", "--out", "out"], &dir);
     assert!(

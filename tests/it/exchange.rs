@@ -7,9 +7,7 @@
 //! volume integrals of the single-part STEP files, and the colours the README
 //! documents.
 
-mod common;
-
-use common::{repo, scratch, venv_python as python};
+use crate::helpers::{repo, scratch, template, venv_python as python};
 use serde_json::Value;
 use std::path::{Path, PathBuf};
 use std::process::Command;
@@ -29,10 +27,6 @@ fn check(what: &str, file: &Path) -> Value {
         String::from_utf8_lossy(&out.stderr)
     );
     serde_json::from_slice(&out.stdout).unwrap()
-}
-
-fn template(name: &str) -> String {
-    std::fs::read_to_string(repo().join("templates").join(name)).unwrap()
 }
 
 /// `bevelforge generate` of `text` (named `name` in it) with `args`; the pair's folder.

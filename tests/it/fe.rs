@@ -130,9 +130,7 @@ fn cantilever_root_stress_matches_beam_theory() {
     assert!((got / expect - 1.0).abs() < 0.02, "{got} vs {expect}");
 }
 
-mod common;
-
-use common::{bevelforge, files_under, repo};
+use crate::helpers::{bevelforge, files_under, repo};
 
 /// The Gleason 20:40 template with 50 N*m on the pinion.
 fn gleason_50nm(dir: &std::path::Path) {
@@ -145,7 +143,7 @@ fn gleason_50nm(dir: &std::path::Path) {
 /// before any computation: exit 2, the install hint, nothing written.
 #[test]
 fn missing_solver_is_exit_2_with_the_install_hint() {
-    let dir = common::scratch("fe-tests", "missing");
+    let dir = crate::helpers::scratch("fe-tests", "missing");
     gleason_50nm(&dir);
     let out = std::process::Command::new(env!("CARGO_BIN_EXE_bevelforge"))
         .args(["fe", "g.toml", "--out", "out"])
@@ -186,13 +184,7 @@ fn missing_solver_is_exit_2_with_the_install_hint() {
 fn assert_refused(dir: &std::path::Path, args: &[&str], says: &[&str]) {
     let mut all = args.to_vec();
     all.extend(["--out", "out"]);
-    let out = bevelforge(&all, dir);
-    let err = String::from_utf8_lossy(&out.stderr);
-    assert_eq!(out.status.code(), Some(2), "{args:?}: {err}");
-    for s in says {
-        assert!(err.contains(s), "{args:?}: `{s}` not in {err}");
-    }
-    assert!(files_under(&dir.join("out")).is_empty(), "{args:?}");
+    crate::helpers::refused(dir, &all, says);
 }
 
 /// The Gleason 20:40 pair at 50 N*m, coarse mesh, one roll position: the
@@ -203,7 +195,7 @@ fn assert_refused(dir: &std::path::Path, args: &[&str], says: &[&str]) {
 /// every file. Cost: one ccx solve of ~11k nodes, about 30-70 s on 2 cores.
 #[test]
 fn gleason_pair_torque_balance_and_outputs() {
-    let dir = common::scratch("fe-tests", "gleason");
+    let dir = crate::helpers::scratch("fe-tests", "gleason");
     gleason_50nm(&dir);
     let out = bevelforge(
         &[
@@ -289,7 +281,7 @@ fn gleason_pair_torque_balance_and_outputs() {
 /// written. Cost: under a second.
 #[test]
 fn a_bad_fe_stiffness_table_is_exit_2() {
-    let dir = common::scratch("fe-tests", "bad-table");
+    let dir = crate::helpers::scratch("fe-tests", "bad-table");
     gleason_50nm(&dir);
     let text = std::fs::read_to_string(dir.join("g.toml")).unwrap();
     std::fs::write(
@@ -443,7 +435,7 @@ fn path_of(json: &serde_json::Value) -> Vec<(f64, f64)> {
 /// exceeds the mid-face value. Cost: one ccx solve of ~11 k nodes, 20-60 s.
 #[test]
 fn gleason_mid_face_pressure_matches_hertz_and_peaks_at_the_ends() {
-    let dir = common::scratch("fe-tests", "gleason-hertz");
+    let dir = crate::helpers::scratch("fe-tests", "gleason-hertz");
     gleason_50nm(&dir);
     let text = std::fs::read_to_string(dir.join("g.toml")).unwrap();
     let (roll, p0) = single_pair_position(&text);
@@ -536,7 +528,7 @@ fn normal_force_arm(toml: &str) -> (f64, f64) {
 #[test]
 fn gleason_pair_with_friction_obeys_coulomb_keeps_hertz_and_the_torque_balance() {
     let mu = 0.1;
-    let dir = common::scratch("fe-tests", "gleason-friction");
+    let dir = crate::helpers::scratch("fe-tests", "gleason-friction");
     gleason_50nm(&dir);
     let text = std::fs::read_to_string(dir.join("g.toml")).unwrap();
     let (roll, p0) = single_pair_position(&text);
@@ -635,7 +627,7 @@ fn gleason_pair_with_friction_obeys_coulomb_keeps_hertz_and_the_torque_balance()
 /// 2-4 minutes, and LTCA at one position, about 2 s.
 #[test]
 fn crowned_gleason_mid_face_pressure_matches_ltca() {
-    let dir = common::scratch("fe-tests", "gleason-crowned");
+    let dir = crate::helpers::scratch("fe-tests", "gleason-crowned");
     gleason_50nm(&dir);
     let text = std::fs::read_to_string(dir.join("g.toml")).unwrap();
     assert!(text.contains("[pinion]\n"));
@@ -790,7 +782,7 @@ fn suddenly_loaded_cantilever_swings_to_twice_static_at_f1() {
 /// under a second.
 #[test]
 fn friction_and_dynamic_options_are_checked_first() {
-    let dir = common::scratch("fe-tests", "options");
+    let dir = crate::helpers::scratch("fe-tests", "options");
     gleason_50nm(&dir);
     let text = std::fs::read_to_string(dir.join("g.toml")).unwrap();
     std::fs::write(
@@ -860,7 +852,7 @@ fn friction_and_dynamic_options_are_checked_first() {
 /// about 200 s on 2 cores.
 #[test]
 fn gleason_transient_reaches_speed_and_carries_the_load() {
-    let dir = common::scratch("fe-tests", "gleason-dynamic");
+    let dir = crate::helpers::scratch("fe-tests", "gleason-dynamic");
     gleason_50nm(&dir);
     let out = bevelforge(
         &[

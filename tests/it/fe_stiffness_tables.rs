@@ -7,9 +7,7 @@
 //! multibody runs are 4 ms of simulated time, the lumped sweep two 5 ms
 //! runs, the batch three report-only rows).
 
-mod common;
-
-use common::{bevelforge, files_under, scratch};
+use crate::helpers::{bevelforge, files_under, scratch};
 use serde_json::Value;
 use std::path::Path;
 
@@ -39,7 +37,7 @@ fn json(path: &Path) -> Value {
 /// stepped from 10 to 11 N*m (as `multibody::tests`), 4 ms, and `extra` in
 /// `[simulation]`.
 fn held_pinion(extra: &str) -> String {
-    std::fs::read_to_string(common::repo().join("templates/seed001_multibody.toml"))
+    std::fs::read_to_string(crate::helpers::repo().join("templates/seed001_multibody.toml"))
         .unwrap()
         .replace("contact_law = \"recurdyn\"", "contact_law = \"line\"")
         .replace(
@@ -123,8 +121,9 @@ fn multibody_reads_the_table_relative_to_the_file() {
 /// Seed 002's pair (12:12 at 120 deg) with a lumped `[simulation]` of 5 ms
 /// under 50 N*m and the FE table `fe:../fe/k.csv`, swept over `key`.
 fn sweep_file(key: &str, values: &str, analyses: &str, metric: &str) -> String {
-    let base = std::fs::read_to_string(common::repo().join("templates/seed002_12x12_120deg.toml"))
-        .unwrap();
+    let base =
+        std::fs::read_to_string(crate::helpers::repo().join("templates/seed002_12x12_120deg.toml"))
+            .unwrap();
     format!(
         "{base}\n[simulation]\nload_torque = \"50\"\nduration = 0.005\nmesh_stiffness = \"fe:../fe/k.csv\"\n\n[sweep]\nanalyses = [{analyses}]\nmetrics = [\"{metric}\"]\ndegree = 1\n[[sweep.parameter]]\nkey = \"{key}\"\nvalues = [{values}]\n"
     )

@@ -1,7 +1,7 @@
-//! What the command-line tests share: the repository, fresh scratch
-//! folders under target/, and running the real binary.
-
-#![allow(dead_code)] // each test crate uses its own subset
+//! What the integration tests share: the repository, the templates, fresh
+//! scratch folders under target/, running the real binary, and the one
+//! check of a refusal (exit 2, the message naming what is wrong, no panic,
+//! nothing written).
 
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
@@ -10,6 +10,11 @@ use std::sync::OnceLock;
 /// The repository root.
 pub fn repo() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+}
+
+/// The text of `templates/NAME`.
+pub fn template(name: &str) -> String {
+    std::fs::read_to_string(repo().join("templates").join(name)).unwrap()
 }
 
 /// An empty folder target/<suite>/<tag>, made afresh.
@@ -40,6 +45,29 @@ pub fn run_into(dir: &Path, args: &[&str]) -> (Output, PathBuf) {
         .output()
         .unwrap();
     (out, dir.to_path_buf())
+}
+
+/// Runs `bevelforge ARGS` in `dir` and asserts a refusal: exit code 2, a
+/// message holding every one of `needles`, no panic, and nothing written
+/// under `dir/out`. Returns the message.
+pub fn refused(dir: &Path, args: &[&str], needles: &[&str]) -> String {
+    let out = bevelforge(args, dir);
+    let err = String::from_utf8_lossy(&out.stderr).into_owned();
+    assert_eq!(
+        out.status.code(),
+        Some(2),
+        "{args:?}: exit code; stderr: {err}"
+    );
+    for n in needles {
+        assert!(err.contains(n), "{args:?}: message lacks {n:?}: {err}");
+    }
+    assert!(!err.contains("panicked"), "{args:?}: panic: {err}");
+    assert!(
+        files_under(&dir.join("out")).is_empty(),
+        "{args:?} wrote {:?}",
+        files_under(&dir.join("out"))
+    );
+    err
 }
 
 /// Files under `dir`, recursively, sorted.

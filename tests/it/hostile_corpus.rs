@@ -11,9 +11,7 @@
 //! odd files; 0 runs them all)
 //! on two threads, under a minute on two cores.
 
-mod common;
-
-use common::{files_under, repo};
+use crate::helpers::{files_under, repo};
 use std::path::PathBuf;
 use std::sync::atomic::{AtomicUsize, Ordering};
 use std::sync::Mutex;
@@ -421,7 +419,7 @@ fn sample(mut cases: Vec<Case>, n: usize) -> Vec<Case> {
 
 /// What went wrong with a case, if anything.
 fn run_case(i: usize, c: &Case) -> (Option<String>, Duration, Option<i32>) {
-    let dir = common::scratch("corpus-tests", &format!("{i:05}"));
+    let dir = crate::helpers::scratch("corpus-tests", &format!("{i:05}"));
     std::fs::write(dir.join(&c.file.0), &c.file.1).unwrap();
     let args: Vec<String> = c
         .args

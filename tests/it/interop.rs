@@ -9,9 +9,7 @@
 //! the design's tooth thickness, which is the textbook pitch-circle value
 //! (pi m / 2 at the heel, scaled by Rm / Re at the mean cone distance).
 
-mod common;
-
-use common::{repo, venv_python as python};
+use crate::helpers::{repo, template, venv_python as python};
 use serde_json::Value;
 use std::f64::consts::PI;
 use std::path::{Path, PathBuf};
@@ -309,10 +307,6 @@ fn check_pair(tag: &str, spec_text: &str, expected: Thickness) {
         "{tag}: gear centroid {c:?} not on the axis {axis:?} at {}",
         own[2]
     );
-}
-
-fn template(name: &str) -> String {
-    std::fs::read_to_string(repo().join("templates").join(name)).unwrap()
 }
 
 #[test]

@@ -11,6 +11,7 @@
 //! named tests.rs or inside a `tests/` folder, and everything after a
 //! file's first `#[cfg(test)]` line), with `//` comments removed.
 
+use crate::helpers::repo;
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
@@ -42,10 +43,6 @@ struct Layers {
     rank: BTreeMap<String, usize>,
     /// Modules of the layers tagged (I/O).
     io: Vec<String>,
-}
-
-fn repo() -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
 }
 
 fn parse_layers(md: &str) -> Layers {
@@ -253,7 +250,10 @@ fn used_paths(code: &str, own: &[String]) -> Vec<Vec<String>> {
         out
     };
     let mut out = vec![];
-    for (root, prefix) in [(vec![], "crate::"), (own[..own.len() - 1].to_vec(), "super::")] {
+    for (root, prefix) in [
+        (vec![], "crate::"),
+        (own[..own.len() - 1].to_vec(), "super::"),
+    ] {
         for (i, _) in code.match_indices(prefix) {
             if i > 0 {
                 let before = code[..i].chars().next_back().unwrap();
@@ -301,9 +301,7 @@ fn file_circles(src: &Path) -> Vec<String> {
         let code = code(&std::fs::read_to_string(src.join(key)).unwrap());
         for path in used_paths(&code, &own) {
             // The longest prefix of the path that is a file is the file used.
-            let target = (1..=path.len())
-                .rev()
-                .find_map(|n| by_path.get(&path[..n]));
+            let target = (1..=path.len()).rev().find_map(|n| by_path.get(&path[..n]));
             if let Some(t) = target {
                 if t != key {
                     arrows.insert((key.clone(), t.clone()));
@@ -321,7 +319,11 @@ fn file_circles(src: &Path) -> Vec<String> {
 #[test]
 fn no_two_files_use_each_other() {
     let circles = file_circles(&repo().join("src"));
-    assert!(circles.is_empty(), "circles between files:\n{}", circles.join("\n"));
+    assert!(
+        circles.is_empty(),
+        "circles between files:\n{}",
+        circles.join("\n")
+    );
 }
 
 // The circle finder on made-up sources: `a` and `b` use each other through
@@ -331,14 +333,22 @@ fn the_checker_finds_a_circle_between_two_files() {
     let dir = std::env::temp_dir().join(format!("layering-circle-{}", std::process::id()));
     let _ = std::fs::remove_dir_all(&dir);
     std::fs::create_dir_all(dir.join("jobs")).unwrap();
-    std::fs::write(dir.join("jobs/mod.rs"), "pub mod a;\npub mod b;\npub mod c;\n").unwrap();
+    std::fs::write(
+        dir.join("jobs/mod.rs"),
+        "pub mod a;\npub mod b;\npub mod c;\n",
+    )
+    .unwrap();
     std::fs::write(dir.join("jobs/a.rs"), "use crate::jobs::b::Thing;\n").unwrap();
     std::fs::write(dir.join("jobs/b.rs"), "use super::{c, a::helper};\n").unwrap();
     std::fs::write(dir.join("jobs/c.rs"), "use super::a::helper;\n").unwrap();
     let circles = file_circles(&dir);
     let _ = std::fs::remove_dir_all(&dir);
     assert_eq!(circles.len(), 1, "{circles:#?}");
-    assert!(circles[0].starts_with("src/jobs/a.rs <-> src/jobs/b.rs"), "{}", circles[0]);
+    assert!(
+        circles[0].starts_with("src/jobs/a.rs <-> src/jobs/b.rs"),
+        "{}",
+        circles[0]
+    );
 }
 
 #[test]

@@ -12,8 +12,10 @@ use bevelforge::spec::{parse_toml, PairSpec};
 use std::path::PathBuf;
 use std::process::Command;
 
-mod common;
-use common::repo;
+use crate::helpers::{repo, scratch};
+
+/// Where this file's scratch folders go, under target/.
+const SUITE: &str = "multibody-tests";
 
 /// The seed 001 template with `[simulation]` lines replaced or added.
 fn seed001_with(changes: &[(&str, &str)]) -> PairSpec {
@@ -460,14 +462,6 @@ fn an_offset_moves_the_force_centroid_along_the_face_and_a_shaft_angle_error_doe
     );
 }
 
-/// A fresh folder under target/multibody-tests.
-fn scratch(tag: &str) -> PathBuf {
-    let dir = repo().join("target/multibody-tests").join(tag);
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).unwrap();
-    dir
-}
-
 /// `bevelforge simulate FILE --model multibody ARGS --out DIR`.
 fn simulate_cli(
     file: &std::path::Path,
@@ -485,7 +479,7 @@ fn simulate_cli(
 
 #[test]
 fn a_run_that_cannot_converge_leaves_a_marked_partial_history() {
-    let dir = scratch("partial");
+    let dir = scratch(SUITE, "partial");
     let text = std::fs::read_to_string(repo().join("templates/seed001_multibody.toml")).unwrap();
     let good = dir.join("good.toml");
     std::fs::write(&good, edited(&text, &[("duration", "0.05")])).unwrap();
@@ -542,7 +536,7 @@ fn a_run_that_cannot_converge_leaves_a_marked_partial_history() {
     }
     // Whole rows only, the last one at the time reached; no stale full history.
     let csv = std::fs::read_to_string(folder.join("multibody.partial.csv")).unwrap();
-    common::assert_whole_rows_ending_at(&csv, t);
+    crate::helpers::assert_whole_rows_ending_at(&csv, t);
     assert!(!folder.join("multibody.csv").exists());
     assert!(!folder.join("multibody.svg").exists());
 
@@ -559,7 +553,7 @@ fn a_run_that_cannot_converge_leaves_a_marked_partial_history() {
 
 #[test]
 fn mounting_options_reach_the_multibody_model_only() {
-    let dir = scratch("mounting");
+    let dir = scratch(SUITE, "mounting");
     let text = std::fs::read_to_string(repo().join("templates/seed001_multibody.toml")).unwrap();
     let file = dir.join("short.toml");
     std::fs::write(
@@ -732,7 +726,7 @@ fn an_input_torque_accelerates_both_members_at_the_rigid_body_rate() {
     let model = setup(&spec, Trust::Primary).unwrap();
     // The inertias are the solids' about their axes, as `generate` prints
     // their mass properties: I_zz about the centroid + m (cx^2 + cy^2).
-    let dir = scratch("accelerate");
+    let dir = scratch(SUITE, "accelerate");
     let file = dir.join("accelerate.toml");
     std::fs::write(&file, &text).unwrap();
     let out = Command::new(env!("CARGO_BIN_EXE_bevelforge"))

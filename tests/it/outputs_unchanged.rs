@@ -4,7 +4,7 @@
 //! from main before the job layer was split out. A refactor must leave these
 //! bytes alone; a change that means to alter them regenerates the list with
 //!
-//!     BEVELFORGE_UPDATE_HASHES=1 cargo test --release --locked --test outputs_unchanged
+//!     BEVELFORGE_UPDATE_HASHES=1 cargo test --release --locked --test it outputs_unchanged::
 //!
 //! and says why in its commit message.
 //!
@@ -12,8 +12,6 @@
 //! chart work. `check` runs at a 0.25 deg roll step instead of the default
 //! 0.05 deg (a fifth of the positions, the same code) to keep the guard's CI
 //! cost small.
-
-mod common;
 
 use sha2::{Digest, Sha256};
 use std::fmt::Write as _;
@@ -68,7 +66,7 @@ fn sha256(bytes: &[u8]) -> String {
 
 /// Every pair template (batch tables have no [pair]).
 fn templates() -> Vec<PathBuf> {
-    let mut out: Vec<PathBuf> = std::fs::read_dir(common::repo().join("templates"))
+    let mut out: Vec<PathBuf> = std::fs::read_dir(crate::helpers::repo().join("templates"))
         .unwrap()
         .flatten()
         .map(|e| e.path())
@@ -96,12 +94,12 @@ fn hash_lines(template: &Path, root: &Path) -> Vec<String> {
         std::fs::create_dir_all(&dir).unwrap();
         let mut full: Vec<&str> = vec![args[0].as_str(), rel.as_str()];
         full.extend(args[1..].iter().map(String::as_str));
-        let (out, dir) = common::run_into(&dir, &full);
+        let (out, dir) = crate::helpers::run_into(&dir, &full);
         let key = format!("{name}/{command}");
         lines.push(format!("{key} exit {}", out.status.code().unwrap_or(-1)));
         let stdout = String::from_utf8_lossy(&out.stdout).replace(&*dir.to_string_lossy(), "OUT");
         lines.push(format!("{key}/stdout {}", sha256(stdout.as_bytes())));
-        for file in common::files_under(&dir) {
+        for file in crate::helpers::files_under(&dir) {
             if file.extension().is_some_and(|e| e == "svg") {
                 continue;
             }
@@ -121,13 +119,13 @@ fn hash_lines(template: &Path, root: &Path) -> Vec<String> {
 
 #[test]
 fn every_templates_outputs_are_byte_for_byte_the_listed_ones() {
-    let root = common::scratch("outputs-unchanged", "all");
+    let root = crate::helpers::scratch("outputs-unchanged", "all");
     let mut lines = vec![];
     for t in templates() {
         lines.extend(hash_lines(&t, &root));
     }
     let now = lines.join("\n") + "\n";
-    let list = common::repo().join(LIST);
+    let list = crate::helpers::repo().join(LIST);
     if std::env::var_os("BEVELFORGE_UPDATE_HASHES").is_some() {
         std::fs::write(&list, &now).unwrap();
         return;

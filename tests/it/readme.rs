@@ -1,15 +1,28 @@
-//! The README documents every parameter: its table is the one the code's key
-//! list produces, so a key added to the reader cannot go undocumented.
+//! The README and the book document every parameter: the book's parameter
+//! page holds the table the code's key list produces, so a key added to the
+//! reader cannot go undocumented; the README starts with the two set-up
+//! commands.
 
 #[test]
-fn the_readme_lists_every_parameter_key() {
-    let readme =
-        std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/README.md")).unwrap();
+fn the_book_lists_every_parameter_key() {
+    let page = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/docs/src/reference/parameters.md"
+    ))
+    .unwrap();
     let table = bevelforge::spec::markdown_table();
     assert!(
-        readme.contains(&table),
-        "README's parameter table is out of date: paste `bevelforge keys`"
+        page.contains(&table),
+        "docs/src/reference/parameters.md's table is out of date: paste `bevelforge keys`"
     );
+}
+
+#[test]
+fn the_readme_is_a_five_minute_read() {
+    let readme =
+        std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/README.md")).unwrap();
+    let lines = readme.lines().count();
+    assert!(lines < 200, "README.md has {lines} lines; the manual lives in docs/");
 }
 
 #[test]

@@ -5,20 +5,13 @@
 //! the cost), and leaves nothing behind. Expected texts come from the
 //! issue's report and from the limits the README documents.
 
-mod common;
-
-use common::{bevelforge, files_under, repo};
+use crate::helpers::{self, bevelforge, files_under, repo, scratch, template};
 use std::path::{Path, PathBuf};
 use std::process::Output;
 use std::time::{Duration, Instant};
 
-fn scratch(tag: &str) -> PathBuf {
-    common::scratch("hardening-tests", tag)
-}
-
-fn template(name: &str) -> String {
-    std::fs::read_to_string(repo().join("templates").join(name)).unwrap()
-}
+/// Where this file's scratch folders go, under target/.
+const SUITE: &str = "hardening-tests";
 
 fn stderr(out: &Output) -> String {
     String::from_utf8_lossy(&out.stderr).into_owned()
@@ -43,24 +36,14 @@ fn set(text: &str, key: &str, value: &str) -> String {
     out.join("\n") + "\n"
 }
 
-/// Runs ARGS in `dir`; asserts exit 2 within `limit`, a message holding
-/// every needle and no panic, and nothing under `dir/out`.
+/// [`helpers::refused`], and within `limit` (a refusal comes before any
+/// work, so a slow one ran something it should not have; the limit is a
+/// hang guard, far above the time a refusal takes).
 fn refused(dir: &Path, args: &[&str], needles: &[&str], limit: Duration) -> String {
     let start = Instant::now();
-    let out = bevelforge(args, dir);
+    let err = helpers::refused(dir, args, needles);
     let took = start.elapsed();
-    let err = stderr(&out);
-    assert_eq!(out.status.code(), Some(2), "{args:?}: {err}");
     assert!(took < limit, "{args:?} took {took:?}");
-    for n in needles {
-        assert!(err.contains(n), "{args:?}: message lacks {n:?}: {err}");
-    }
-    assert!(!err.contains("panicked"), "{err}");
-    assert!(
-        files_under(&dir.join("out")).is_empty(),
-        "{args:?} wrote {:?}",
-        files_under(&dir.join("out"))
-    );
     err
 }
 
@@ -78,7 +61,7 @@ fn lumped_with_speed(dir: &Path, expr: &str) {
 
 #[test]
 fn deeply_nested_and_huge_expressions_are_refused_not_crashed() {
-    let dir = scratch("expressions");
+    let dir = scratch(SUITE, "expressions");
     let cases = [
         format!("{}1{}", "(".repeat(10_000), ")".repeat(10_000)),
         vec!["1"; 60_000].join("+"),
@@ -109,7 +92,7 @@ fn deeply_nested_and_huge_expressions_are_refused_not_crashed() {
 
 #[test]
 fn check_step_below_the_budget_is_refused_before_any_work() {
-    let dir = scratch("check-step");
+    let dir = scratch(SUITE, "check-step");
     std::fs::write(dir.join("p.toml"), template("seed001_17x35.toml")).unwrap();
     for step in ["1e-9", "1e-6"] {
         refused(
@@ -130,7 +113,7 @@ fn check_step_below_the_budget_is_refused_before_any_work() {
 
 #[test]
 fn sweep_check_step_below_the_budget_is_refused_before_any_point() {
-    let dir = scratch("sweep-check-step");
+    let dir = scratch(SUITE, "sweep-check-step");
     let text = template("seed002_sweep.toml");
     let text = if text.contains("check_step_deg") {
         set(&text, "check_step_deg", "1e-9")
@@ -148,7 +131,7 @@ fn sweep_check_step_below_the_budget_is_refused_before_any_point() {
 
 #[test]
 fn tooth_counts_past_400_are_refused_as_keys_documents() {
-    let dir = scratch("teeth");
+    let dir = scratch(SUITE, "teeth");
     let base = template("seed001_17x35.toml");
     let text = set(&set(&base, "teeth_pinion", "5000"), "teeth_gear", "5000");
     std::fs::write(dir.join("p.toml"), set(&text, "module", "1.0")).unwrap();
@@ -176,7 +159,7 @@ fn tooth_counts_past_400_are_refused_as_keys_documents() {
 
 #[test]
 fn stiff_or_fast_multibody_runs_are_refused_up_front() {
-    let dir = scratch("multibody-budget");
+    let dir = scratch(SUITE, "multibody-budget");
     let base = template("seed001_multibody.toml");
     let cases = [
         (
@@ -207,7 +190,7 @@ fn stiff_or_fast_multibody_runs_are_refused_up_front() {
 
 #[test]
 fn fast_or_long_lumped_runs_are_refused_up_front() {
-    let dir = scratch("lumped-budget");
+    let dir = scratch(SUITE, "lumped-budget");
     lumped_with_speed(&dir, "1e9");
     refused(
         &dir,
@@ -259,7 +242,7 @@ fn fast_or_long_lumped_runs_are_refused_up_front() {
 
 #[test]
 fn a_megabyte_unknown_key_is_refused_at_once_and_not_echoed() {
-    let dir = scratch("long-key");
+    let dir = scratch(SUITE, "long-key");
     let text = format!(
         "{}{} = 1\n",
         template("seed001_17x35.toml"),
@@ -277,7 +260,7 @@ fn a_megabyte_unknown_key_is_refused_at_once_and_not_echoed() {
 
 #[test]
 fn unreadable_inputs_exit_2_naming_the_file() {
-    let dir = scratch("inputs");
+    let dir = scratch(SUITE, "inputs");
     let mut latin = template("seed001_17x35.toml").into_bytes();
     latin.extend(b"# caf\xe9\n");
     std::fs::write(dir.join("latin.toml"), latin).unwrap();
@@ -312,7 +295,7 @@ fn unreadable_inputs_exit_2_naming_the_file() {
 
 #[test]
 fn a_module_of_1e9_is_refused_by_its_range() {
-    let dir = scratch("module");
+    let dir = scratch(SUITE, "module");
     std::fs::write(
         dir.join("p.toml"),
         set(&template("seed001_17x35.toml"), "module", "1e9"),
@@ -328,7 +311,7 @@ fn a_module_of_1e9_is_refused_by_its_range() {
 
 #[test]
 fn an_out_that_is_a_file_is_refused_before_any_work() {
-    let dir = scratch("out-file");
+    let dir = scratch(SUITE, "out-file");
     std::fs::write(dir.join("afile"), "").unwrap();
     std::fs::write(dir.join("p.toml"), template("seed001_17x35.toml")).unwrap();
     std::fs::write(dir.join("s.toml"), template("seed002_sweep.toml")).unwrap();
@@ -383,7 +366,7 @@ impl Drop for Tmpfs {
 
 #[test]
 fn a_read_only_out_is_refused_before_any_work() {
-    let dir = scratch("read-only");
+    let dir = scratch(SUITE, "read-only");
     std::fs::write(dir.join("p.toml"), template("seed001_17x35.toml")).unwrap();
     let Some(_fs) = Tmpfs::mount(&dir.join("ro"), "ro,size=1m") else {
         return;
@@ -431,7 +414,7 @@ fn staging_entries(dir: &Path) -> Vec<String> {
 
 #[test]
 fn a_full_disk_is_named_and_leaves_nothing() {
-    let dir = scratch("full-disk");
+    let dir = scratch(SUITE, "full-disk");
     std::fs::write(dir.join("p.toml"), template("seed001_17x35.toml")).unwrap();
     std::fs::write(dir.join("s.toml"), template("seed002_sweep.toml")).unwrap();
     std::fs::copy(
@@ -478,7 +461,7 @@ fn a_full_disk_is_named_and_leaves_nothing() {
 
 #[test]
 fn stale_staging_of_dead_processes_is_removed_by_the_next_run() {
-    let dir = scratch("stale");
+    let dir = scratch(SUITE, "stale");
     std::fs::write(dir.join("p.toml"), template("seed001_17x35.toml")).unwrap();
     // PIDs above the kernel's pid_max (at most 2^22) belong to no process.
     let dead = 999_999_999u32;
@@ -514,7 +497,7 @@ fn stale_staging_of_dead_processes_is_removed_by_the_next_run() {
 
 #[test]
 fn regenerating_keeps_the_other_jobs_folders() {
-    let dir = scratch("regenerate");
+    let dir = scratch(SUITE, "regenerate");
     std::fs::write(dir.join("p.toml"), template("seed001_17x35.toml")).unwrap();
     let run = |args: &[&str]| {
         let out = bevelforge(args, &dir);
@@ -537,7 +520,7 @@ fn regenerating_keeps_the_other_jobs_folders() {
 
 #[test]
 fn pressure_angles_whose_tooth_space_closes_above_the_root_are_refused() {
-    let dir = scratch("pressure-angle");
+    let dir = scratch(SUITE, "pressure-angle");
     let base = template("seed001_17x35.toml");
     for a in ["33", "34", "35"] {
         std::fs::write(dir.join("p.toml"), set(&base, "pressure_angle", a)).unwrap();
@@ -576,7 +559,7 @@ fn pressure_angles_whose_tooth_space_closes_above_the_root_are_refused() {
 
 #[test]
 fn unclear_messages_of_item_7_now_name_the_cause() {
-    let dir = scratch("messages");
+    let dir = scratch(SUITE, "messages");
     let base = template("seed001_17x35.toml");
     let case = |name: &str, text: String, args: &[&str], needles: &[&str]| {
         std::fs::write(dir.join(name), text).unwrap();
@@ -663,7 +646,7 @@ fn gleason_solids(dir: &Path) -> PathBuf {
 
 #[test]
 fn mesh_check_refuses_a_pair_file_and_a_wrong_tooth_count() {
-    let dir = scratch("meshcheck");
+    let dir = scratch(SUITE, "meshcheck");
     let solids = gleason_solids(&dir);
     let p = solids.join("pinion.step");
     let g = solids.join("gear.step");
@@ -739,7 +722,7 @@ fn mesh_check_refuses_a_pair_file_and_a_wrong_tooth_count() {
 
 #[test]
 fn kill_9_mid_batch_leaves_no_incomplete_folder_and_the_next_run_cleans_up() {
-    let dir = scratch("kill9");
+    let dir = scratch(SUITE, "kill9");
     let mut table =
         String::from("name,pair.teeth_pinion,pair.teeth_gear,pair.module,pair.face_width\n");
     for i in 0..12 {
@@ -803,7 +786,7 @@ fn kill_9_mid_batch_leaves_no_incomplete_folder_and_the_next_run_cleans_up() {
 
 #[test]
 fn ltca_grids_past_the_budget_are_refused_before_any_work() {
-    let dir = scratch("ltca-budget");
+    let dir = scratch(SUITE, "ltca-budget");
     std::fs::write(dir.join("p.toml"), template("seed000_miter_stress.toml")).unwrap();
     refused(
         &dir,

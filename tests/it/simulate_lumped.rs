@@ -1,12 +1,10 @@
 //! `bevelforge simulate --model lumped` as a user runs it.
 
-mod common;
-
-use common::repo;
+use crate::helpers::repo;
 use std::path::PathBuf;
 
 fn run(tag: &str, args: &[&str]) -> (std::process::Output, PathBuf) {
-    common::run_into(&common::scratch("simulate-tests", tag), args)
+    crate::helpers::run_into(&crate::helpers::scratch("simulate-tests", tag), args)
 }
 
 fn read(path: PathBuf) -> Vec<u8> {
@@ -140,7 +138,7 @@ fn a_run_that_cannot_converge_leaves_a_marked_partial_history() {
     // model (10.7 kHz, the mesh coupled with the bearings) has h w = 3.4,
     // beyond RK4's stability limit on the imaginary axis (2.8), so the
     // state grows until it overflows.
-    let dir = common::scratch("simulate-tests", "partial");
+    let dir = crate::helpers::scratch("simulate-tests", "partial");
     let template = std::fs::read_to_string(repo().join("templates/seed002_lumped.toml")).unwrap();
     let short = template.replace("duration = 1.0", "duration = 0.2");
     assert_ne!(short, template);
@@ -153,7 +151,8 @@ fn a_run_that_cannot_converge_leaves_a_marked_partial_history() {
     )
     .unwrap();
     let folder = dir.join("out/seed002_lumped/simulate");
-    let (out, _) = common::run_into(&dir.join("out"), &["simulate", good.to_str().unwrap()]);
+    let (out, _) =
+        crate::helpers::run_into(&dir.join("out"), &["simulate", good.to_str().unwrap()]);
     assert!(
         out.status.success(),
         "{}",
@@ -161,7 +160,7 @@ fn a_run_that_cannot_converge_leaves_a_marked_partial_history() {
     );
     assert!(folder.join("lumped.csv").exists());
 
-    let (out, _) = common::run_into(&dir.join("out"), &["simulate", bad.to_str().unwrap()]);
+    let (out, _) = crate::helpers::run_into(&dir.join("out"), &["simulate", bad.to_str().unwrap()]);
     let err = String::from_utf8_lossy(&out.stderr);
     assert_eq!(out.status.code(), Some(2), "{err}");
     assert!(!err.contains("panicked"), "{err}");
@@ -183,14 +182,15 @@ fn a_run_that_cannot_converge_leaves_a_marked_partial_history() {
         assert!(err.contains(word), "{word}: {err}");
     }
     let csv = String::from_utf8(read(folder.join("lumped.partial.csv"))).unwrap();
-    common::assert_whole_rows_ending_at(&csv, t);
+    crate::helpers::assert_whole_rows_ending_at(&csv, t);
     assert!(
         !folder.join("lumped.csv").exists(),
         "a stale full history remains"
     );
     assert!(!folder.join("mesh_force.svg").exists());
 
-    let (out, _) = common::run_into(&dir.join("out"), &["simulate", good.to_str().unwrap()]);
+    let (out, _) =
+        crate::helpers::run_into(&dir.join("out"), &["simulate", good.to_str().unwrap()]);
     assert!(out.status.success());
     assert!(folder.join("lumped.csv").exists());
     assert!(!folder.join("lumped.partial.csv").exists());
@@ -239,13 +239,14 @@ fn a_speed_driven_gear_loads_the_mesh_with_the_pinion_torque() {
     // The gear at a constant 20 rad/s, the pinion resisting with 10 N*m:
     // from the start in equilibrium the mean mesh force is |T1| / l1, on
     // the coast flanks (the gear drives), and the gear's drive takes T1 z2/z1.
-    let dir = common::scratch("simulate-tests", "gear-driven");
+    let dir = crate::helpers::scratch("simulate-tests", "gear-driven");
     let file = seed001_lumped(
         &dir,
         "gear_driven",
         "drive = \"torque\"\ninput_torque = \"-10\"\nload = \"speed\"\noutput_speed = \"20\"\nduration = 0.2\n",
     );
-    let (out, _) = common::run_into(&dir.join("out"), &["simulate", file.to_str().unwrap()]);
+    let (out, _) =
+        crate::helpers::run_into(&dir.join("out"), &["simulate", file.to_str().unwrap()]);
     assert!(
         out.status.success(),
         "{}",
@@ -291,7 +292,8 @@ fn a_speed_driven_gear_loads_the_mesh_with_the_pinion_torque() {
         "gear_ramp",
         "drive = \"torque\"\ninput_torque = \"-10\"\nload = \"speed\"\noutput_speed = \"20 + 2000*time\"\nduration = 0.2\n",
     );
-    let (out, _) = common::run_into(&dir.join("out"), &["simulate", file.to_str().unwrap()]);
+    let (out, _) =
+        crate::helpers::run_into(&dir.join("out"), &["simulate", file.to_str().unwrap()]);
     assert!(
         out.status.success(),
         "{}",
@@ -317,19 +319,21 @@ fn an_input_torque_accelerates_the_lumped_pair_at_the_rigid_body_rate() {
     // 0.5 N*m on the pinion against 0.2 N*m on the gear from 20 rad/s:
     // a = (T1 - T_load z1/z2) / (J1 + J2 (z1/z2)^2), J from the summary,
     // checked against the mass properties `generate` prints.
-    let dir = common::scratch("simulate-tests", "accelerate");
+    let dir = crate::helpers::scratch("simulate-tests", "accelerate");
     let file = seed001_lumped(
         &dir,
         "accelerate",
         "drive = \"torque\"\ninput_speed = \"20\"\ninput_torque = \"0.5\"\nload_torque = \"0.2\"\nduration = 0.2\n",
     );
-    let (out, _) = common::run_into(&dir.join("out"), &["simulate", file.to_str().unwrap()]);
+    let (out, _) =
+        crate::helpers::run_into(&dir.join("out"), &["simulate", file.to_str().unwrap()]);
     assert!(
         out.status.success(),
         "{}",
         String::from_utf8_lossy(&out.stderr)
     );
-    let (out, _) = common::run_into(&dir.join("gen"), &["generate", file.to_str().unwrap()]);
+    let (out, _) =
+        crate::helpers::run_into(&dir.join("gen"), &["generate", file.to_str().unwrap()]);
     assert!(
         out.status.success(),
         "{}",
@@ -380,7 +384,7 @@ fn an_input_torque_accelerates_the_lumped_pair_at_the_rigid_body_rate() {
 
 #[test]
 fn drive_keys_that_do_not_apply_or_do_not_parse_exit_2_naming_them() {
-    let dir = common::scratch("simulate-tests", "drive-keys");
+    let dir = crate::helpers::scratch("simulate-tests", "drive-keys");
     for (tag, sim, keys) in [
         (
             "no-output-speed",
@@ -430,7 +434,7 @@ fn drive_keys_that_do_not_apply_or_do_not_parse_exit_2_naming_them() {
     ] {
         let file = seed001_lumped(&dir, tag, &format!("{sim}duration = 0.1\n"));
         for model in ["lumped", "multibody"] {
-            let (out, outdir) = common::run_into(
+            let (out, outdir) = crate::helpers::run_into(
                 &dir.join("out"),
                 &["simulate", file.to_str().unwrap(), "--model", model],
             );
@@ -449,7 +453,7 @@ fn drive_keys_that_do_not_apply_or_do_not_parse_exit_2_naming_them() {
         "sweep",
         "drive = \"torque\"\ninput_torque = \"1\"\nload = \"speed\"\noutput_speed = \"20\"\n",
     );
-    let (out, _) = common::run_into(
+    let (out, _) = crate::helpers::run_into(
         &dir.join("out"),
         &["simulate", file.to_str().unwrap(), "--sweep", "100:200:2"],
     );

@@ -2,16 +2,13 @@
 //! paper prints it is refused (exit 2, every contradiction named with both
 //! values and what it implies) unless `--trust stated`, which builds it.
 
-mod common;
-
-use common::{bevelforge, repo};
+use crate::helpers::{bevelforge, repo, scratch};
 use std::path::PathBuf;
 
-fn scratch(tag: &str) -> PathBuf {
-    common::scratch("cli-tests/stated", tag)
-}
+/// Where this file's scratch folders go, under target/.
+const SUITE: &str = "cli-tests/stated";
 
-fn template() -> String {
+fn as_stated_path() -> String {
     repo()
         .join("templates/seed001_table1_as_stated.toml")
         .display()
@@ -48,8 +45,8 @@ fn assert_every_contradiction_named(err: &str) {
 
 #[test]
 fn generate_refuses_the_table_and_writes_nothing() {
-    let dir = scratch("refuse");
-    let out = bevelforge(&["generate", &template(), "--out", "out"], &dir);
+    let dir = scratch(SUITE, "refuse");
+    let out = bevelforge(&["generate", &as_stated_path(), "--out", "out"], &dir);
     let err = String::from_utf8_lossy(&out.stderr);
     assert_eq!(out.status.code(), Some(2), "{err}");
     assert_every_contradiction_named(&err);
@@ -60,17 +57,24 @@ fn generate_refuses_the_table_and_writes_nothing() {
 
 #[test]
 fn explain_refuses_the_table_too() {
-    let dir = scratch("explain_refuse");
-    let out = bevelforge(&["explain", &template()], &dir);
+    let dir = scratch(SUITE, "explain_refuse");
+    let out = bevelforge(&["explain", &as_stated_path()], &dir);
     assert_eq!(out.status.code(), Some(2));
     assert_every_contradiction_named(&String::from_utf8_lossy(&out.stderr));
 }
 
 #[test]
 fn trust_stated_builds_the_table_as_printed() {
-    let dir = scratch("trust");
+    let dir = scratch(SUITE, "trust");
     let out = bevelforge(
-        &["generate", &template(), "--out", "out", "--trust", "stated"],
+        &[
+            "generate",
+            &as_stated_path(),
+            "--out",
+            "out",
+            "--trust",
+            "stated",
+        ],
         &dir,
     );
     let text = String::from_utf8_lossy(&out.stdout);
@@ -100,7 +104,7 @@ fn trust_stated_builds_the_table_as_printed() {
     }
     // explain --json --trust stated: the stated cones, in radians.
     let out = bevelforge(
-        &["explain", &template(), "--json", "--trust", "stated"],
+        &["explain", &as_stated_path(), "--json", "--trust", "stated"],
         &dir,
     );
     assert_eq!(out.status.code(), Some(0));
@@ -112,7 +116,7 @@ fn trust_stated_builds_the_table_as_printed() {
 
 #[test]
 fn explain_prints_every_number_with_units_and_draws() {
-    let dir = scratch("explain");
+    let dir = scratch(SUITE, "explain");
     let file = repo()
         .join("templates/gleason_20x40.toml")
         .display()

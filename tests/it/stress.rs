@@ -1,31 +1,14 @@
 //! `bevelforge stress` on the real binary: the seed 000 load case prints a
 //! table and writes OUT/NAME/stress.json; bad load values exit 2 naming the key.
 
-use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
+use crate::helpers::{bevelforge, repo, scratch};
 
-fn repo() -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-}
-
-fn scratch(tag: &str) -> PathBuf {
-    let dir = repo().join("target/cli-tests").join(tag);
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).unwrap();
-    dir
-}
-
-fn bevelforge(args: &[&str], cwd: &Path) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_bevelforge"))
-        .args(args)
-        .current_dir(cwd)
-        .output()
-        .unwrap()
-}
+/// Where this file's scratch folders go, under target/.
+const SUITE: &str = "cli-tests";
 
 #[test]
 fn stress_rates_the_seed000_load_and_writes_json() {
-    let dir = scratch("stress-seed000");
+    let dir = scratch(SUITE, "stress-seed000");
     let template = repo().join("templates/seed000_miter_stress.toml");
     let t = template.to_str().unwrap();
     let out = bevelforge(&["stress", t, "--out", "out"], &dir);
@@ -63,7 +46,7 @@ fn stress_rates_the_seed000_load_and_writes_json() {
 
 #[test]
 fn bad_load_values_exit_2_naming_the_key() {
-    let dir = scratch("stress-bad");
+    let dir = scratch(SUITE, "stress-bad");
     let base = std::fs::read_to_string(repo().join("templates/seed000_miter_stress.toml")).unwrap();
     let cases = [
         (

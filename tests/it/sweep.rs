@@ -2,19 +2,11 @@
 //! the others complete; the same input gives the same summary bytes; shards
 //! merge into the unsharded result.
 
-use std::path::PathBuf;
-use std::process::Command;
+use crate::helpers::repo;
 
-fn repo() -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-}
-
+/// Runs `bevelforge ARGS` from the repository root.
 fn bevelforge(args: &[&str]) -> std::process::Output {
-    Command::new(env!("CARGO_BIN_EXE_bevelforge"))
-        .args(args)
-        .current_dir(repo())
-        .output()
-        .unwrap()
+    crate::helpers::bevelforge(args, &repo())
 }
 
 /// Shaft angle 50 deg (pitch cones 25 deg: 12 teeth at 20 deg are undercut)
