@@ -7,7 +7,7 @@
 //! The budget: all formats no more than 10 % slower than the
 //! STEP + STL + report + drawings run before it.
 
-use bevelforge::jobs::generate::{build_pair, output_files_selected, Outputs};
+use bevelforge::pair::{build_pair, output_files_selected, Outputs};
 use bevelforge::spec::parse_toml;
 use criterion::{criterion_group, criterion_main, Criterion};
 

@@ -72,8 +72,8 @@ fn seed000_pair_and_pinion_step(c: &mut Criterion) {
     g.bench_function("parse + build pair + pinion STEP text", |b| {
         b.iter(|| {
             let spec = parse_toml(black_box(SEED000)).unwrap();
-            let pair = bevelforge::jobs::generate::build_pair(&spec).unwrap();
-            bevelforge::jobs::generate::member_step_text(&pair.members[0]).len()
+            let pair = bevelforge::pair::build_pair(&spec).unwrap();
+            bevelforge::pair::member_step_text(&pair.members[0]).len()
         })
     });
     g.finish();

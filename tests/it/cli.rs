@@ -2,8 +2,7 @@
 //! naming the field, its value and what is allowed, exit code 2 and no output;
 //! good input gives the same bytes every time.
 
-use crate::helpers::{bevelforge, files_under, refused, repo, scratch, template};
-use std::path::PathBuf;
+use crate::helpers::{bevelforge, files_under, refused, scratch, template};
 
 /// Where this file's scratch folders go, under target/.
 const SUITE: &str = "cli-tests";

@@ -9,7 +9,6 @@ use bevelforge::multibody::friction::Friction;
 use bevelforge::multibody::run::simulate;
 use bevelforge::multibody::setup::{method, setup, setup_mounted};
 use bevelforge::spec::{parse_toml, PairSpec};
-use std::path::PathBuf;
 use std::process::Command;
 
 use crate::helpers::{repo, scratch};

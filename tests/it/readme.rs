@@ -22,7 +22,10 @@ fn the_readme_is_a_five_minute_read() {
     let readme =
         std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/README.md")).unwrap();
     let lines = readme.lines().count();
-    assert!(lines < 200, "README.md has {lines} lines; the manual lives in docs/");
+    assert!(
+        lines < 200,
+        "README.md has {lines} lines; the manual lives in docs/"
+    );
 }
 
 #[test]

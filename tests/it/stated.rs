@@ -3,7 +3,6 @@
 //! values and what it implies) unless `--trust stated`, which builds it.
 
 use crate::helpers::{bevelforge, repo, scratch};
-use std::path::PathBuf;
 
 /// Where this file's scratch folders go, under target/.
 const SUITE: &str = "cli-tests/stated";

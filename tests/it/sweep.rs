@@ -3,6 +3,7 @@
 //! merge into the unsharded result.
 
 use crate::helpers::repo;
+use std::path::PathBuf;
 
 /// Runs `bevelforge ARGS` from the repository root.
 fn bevelforge(args: &[&str]) -> std::process::Output {
