@@ -3,10 +3,10 @@
 //! each subcommand to its job (`crate::jobs`); it computes nothing itself.
 
 use crate::design::stated::Trust;
-use crate::error::Error;
 use crate::input::read_spec;
 use crate::jobs;
 use crate::jobs::generate::DEFAULT_TEMPLATE;
+use crate::Error;
 use clap::{Parser, Subcommand, ValueEnum};
 use std::path::PathBuf;
 
@@ -624,7 +624,7 @@ fn check_outputs(command: &Command) -> Result<(), Error> {
         _ => None,
     };
     match out {
-        Some((option, dir)) => crate::export::folder::check_out_dir(option, dir),
+        Some((option, dir)) => Ok(crate::export::folder::check_out_dir(option, dir)?),
         None => Ok(()),
     }
 }
@@ -659,7 +659,7 @@ fn outputs(write: &[WriteKind]) -> crate::pair::Outputs {
 
 fn load(file: &Option<PathBuf>) -> Result<crate::spec::PairSpec, Error> {
     match file {
-        Some(p) => read_spec(p),
+        Some(p) => Ok(read_spec(p)?),
         None => Ok(crate::spec::parse_toml(DEFAULT_TEMPLATE)?),
     }
 }

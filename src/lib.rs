@@ -23,8 +23,10 @@
 //! - `spec`: parameter files.
 //! - `geom`: numerics (quadrature, roots).
 //!
-//! `error` (the crate-wide error, wrapping each layer's own) stands beside
-//! them: every module may use it. Units inside: mm, rad, kg.
+//! `error` (the reading of an I/O error) stands beside them: every module
+//! may use it and it uses none. Each analysis returns its own error type;
+//! `crate::Error` (`jobs::error`), what stops a command, is the jobs'.
+//! Units inside: mm, rad, kg.
 
 #![warn(missing_docs)]
 
@@ -54,4 +56,4 @@ pub mod stress;
 pub mod sweep;
 pub mod tooth;
 
-pub use error::Error;
+pub use jobs::error::Error;

@@ -167,7 +167,7 @@ fn stress_json(py: Python<'_>, text: &str, trust_stated: bool) -> PyResult<Strin
     let spec = parse(py, text)?;
     let t = trust(trust_stated);
     let rated = py.detach(|| bevelforge::stress::rate(&spec, t));
-    let r = rated.map_err(|e| to_py(py, e))?;
+    let r = rated.map_err(|e| to_py(py, e.into()))?;
     Ok(bevelforge::jobs::stress::json(&r))
 }
 
@@ -353,7 +353,7 @@ impl NativePair {
         let spec = parse(py, text)?;
         let t = trust(trust_stated);
         let built = py.detach(|| pair::build_pair_trusting(&spec, t));
-        let result = built.map_err(|e| to_py(py, e))?;
+        let result = built.map_err(|e| to_py(py, e.into()))?;
         Ok(NativePair {
             result,
             trust_stated,
@@ -478,7 +478,7 @@ impl NativePair {
                 output_folder::Owned::Names(&owned),
             )
         });
-        written.map_err(|e| to_py(py, e))
+        written.map_err(|e| to_py(py, e.into()))
     }
 }
 
@@ -560,7 +560,7 @@ fn build_many(py: Python<'_>, texts: Vec<String>, trust_stated: bool) -> PyResul
             .par_iter()
             .map(|text| {
                 let spec = bevelforge::spec::parse_toml(text)?;
-                pair::build_pair_trusting(&spec, t)
+                Ok(pair::build_pair_trusting(&spec, t)?)
             })
             .collect()
     });

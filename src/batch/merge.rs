@@ -4,7 +4,7 @@
 
 use super::summary::{BatchSummary, RowCounts, RowStatus};
 use super::{list_rows, BatchError};
-use crate::error::Error;
+use crate::Error;
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 

@@ -7,10 +7,10 @@ use super::stamp;
 use super::summary::{BatchSummary, RowCounts, RowStatus, SummaryLine};
 use super::{list_rows, BatchError, Shard};
 use crate::design::stated::Trust;
-use crate::error::Error;
 use crate::export::folder::{write_folder_owning, Owned};
 use crate::input::table::{read_table, TableRow};
 use crate::pair::{build_pair_trusting, output_files_selected, owned_files, Outputs, STAMP_FILE};
+use crate::Error;
 use rayon::prelude::*;
 use std::panic::{catch_unwind, AssertUnwindSafe};
 use std::path::{Path, PathBuf};
@@ -168,7 +168,9 @@ fn run_row(row: &TableRow, options: &BatchOptions) -> SummaryLine {
     }
     let result = match build_pair_trusting(spec, options.trust) {
         Ok(result) => result,
-        Err(e @ Error::Brep(_)) => return failed(row, &dir, format!("internal failure: {e}")),
+        Err(e @ crate::pair::BuildError::Brep(_)) => {
+            return failed(row, &dir, format!("internal failure: {e}"))
+        }
         Err(e) => return failed(row, &dir, e.to_string()),
     };
     let line = SummaryLine::built(row.number, &result, &dir);

@@ -4,9 +4,9 @@
 //! clock time goes in, so the same table gives the same bytes.
 
 use super::Shard;
-use crate::error::Error;
 use crate::export::write_atomic;
 use crate::pair::PairResult;
+use crate::Error;
 use serde::{Deserialize, Serialize};
 use std::path::Path;
 

@@ -12,5 +12,7 @@ pub mod setup;
 pub mod stiffness;
 pub mod sweep;
 
+pub use setup::SetupError;
+
 #[cfg(test)]
 mod tests;

@@ -9,7 +9,6 @@ use super::lumped::{MeshTable, Pair};
 use super::stiffness::{iso_stiffness, IsoStiffness};
 use crate::design::stated::{design_spec, Trust};
 use crate::design::PairDesign;
-use crate::error::Error;
 use crate::kinematics::{CheckOptions, Mounting};
 use crate::mass::mass_properties;
 use crate::model::pair_models;
@@ -73,8 +72,23 @@ pub struct LumpedSetup {
     pub design: PairDesign,
 }
 
+/// Why the lumped model cannot be set up: a parameter out of range or inconsistent, a pair that
+/// cannot be designed, or a tooth that cannot be built.
+#[derive(Debug, thiserror::Error)]
+pub enum SetupError {
+    /// A parameter (or option) is out of range or contradicts another.
+    #[error("{0}")]
+    Spec(#[from] crate::spec::SpecError),
+    /// The pair cannot be designed from these parameters.
+    #[error("{0}")]
+    Design(#[from] crate::design::DesignError),
+    /// The tooth or blank cannot be built.
+    #[error("{0}")]
+    Model(#[from] crate::model::ModelError),
+}
+
 /// Builds the model of `spec`.
-pub fn setup(spec: &PairSpec, trust: Trust) -> Result<LumpedSetup, Error> {
+pub fn setup(spec: &PairSpec, trust: Trust) -> Result<LumpedSetup, SetupError> {
     let sim = &spec.simulation;
     let drives = drives(sim)?;
     let design = design_spec(spec, trust)?;

@@ -16,8 +16,33 @@
 //! (`.X.new<PID>`, `.X.old<PID>`, `.X.tmp<PID>`) of processes that no
 //! longer run (no `/proc/PID`) from the folder it writes into.
 
-use crate::error::Error;
+use crate::error::io_reason;
 use std::path::{Path, PathBuf};
+
+/// Why a folder could not be written (exit code 2 when the path, a
+/// permission or the disk is to blame, else 1).
+#[derive(Debug, thiserror::Error)]
+pub enum WriteError {
+    /// A file or folder could not be read or written.
+    #[error("{}: {}", .path.display(), io_reason(.source))]
+    Io {
+        /// The file.
+        path: PathBuf,
+        /// What the system said.
+        source: std::io::Error,
+    },
+    /// An output option names a place no output can go (checked before
+    /// any computation).
+    #[error("{option} {}: {reason}", .path.display())]
+    Output {
+        /// The option as the user wrote it (`--out`).
+        option: String,
+        /// Its value.
+        path: PathBuf,
+        /// Why it cannot take the output.
+        reason: String,
+    },
+}
 
 /// Which entries of an existing folder a job replaces.
 #[derive(Debug, Clone, Copy)]
@@ -28,14 +53,14 @@ pub enum Owned<'a> {
     Names(&'a [&'a str]),
 }
 
-fn io_at(path: &Path) -> impl FnOnce(std::io::Error) -> Error {
+fn io_at(path: &Path) -> impl FnOnce(std::io::Error) -> WriteError {
     let path = path.to_path_buf();
-    move |source| Error::Io { path, source }
+    move |source| WriteError::Io { path, source }
 }
 
 /// Writes `files` as the folder `dir`, replacing any earlier one whole;
 /// returns the paths written.
-pub fn write_folder(dir: &Path, files: &[(String, Vec<u8>)]) -> Result<Vec<PathBuf>, Error> {
+pub fn write_folder(dir: &Path, files: &[(String, Vec<u8>)]) -> Result<Vec<PathBuf>, WriteError> {
     write_folder_owning(dir, files, Owned::Everything)
 }
 
@@ -46,7 +71,7 @@ pub fn write_folder_owning(
     dir: &Path,
     files: &[(String, Vec<u8>)],
     owned: Owned,
-) -> Result<Vec<PathBuf>, Error> {
+) -> Result<Vec<PathBuf>, WriteError> {
     let parent = dir.parent().unwrap_or_else(|| Path::new("."));
     let leaf = dir.file_name().and_then(|n| n.to_str()).unwrap_or("out");
     let made = missing_ancestors(parent);
@@ -207,8 +232,8 @@ pub fn remove_stale_staging(dir: &Path) -> Vec<PathBuf> {
 /// can take a job's folders: an existing folder, or a path whose nearest
 /// existing ancestor is a folder, writable in either case (a probe file is
 /// created and removed). Nothing is left behind.
-pub fn check_out_dir(option: &str, out: &Path) -> Result<(), Error> {
-    let refuse = |reason: String| Error::Output {
+pub fn check_out_dir(option: &str, out: &Path) -> Result<(), WriteError> {
+    let refuse = |reason: String| WriteError::Output {
         option: option.to_string(),
         path: out.to_path_buf(),
         reason,
@@ -244,7 +269,7 @@ pub fn check_out_dir(option: &str, out: &Path) -> Result<(), Error> {
         Err(e) => Err(refuse(format!(
             "cannot write into {}: {}",
             existing.display(),
-            crate::error::io_reason(&e)
+            io_reason(&e)
         ))),
     }
 }

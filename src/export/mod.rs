@@ -13,6 +13,7 @@ pub mod style;
 pub mod table;
 pub mod threemf;
 
+pub use folder::WriteError;
 pub use table::csv_text;
 
 use std::io::Write;

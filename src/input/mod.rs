@@ -5,12 +5,45 @@
 
 pub mod table;
 
-use crate::error::Error;
+/// Why an input could not be read (exit code 2, except an I/O failure that
+/// is not the path's, a permission's or the disk's, which is 1).
+#[derive(Debug, thiserror::Error)]
+pub enum InputError {
+    /// A file could not be read.
+    #[error("{}: {}", .path.display(), io_reason(.source))]
+    Io {
+        /// The file.
+        path: PathBuf,
+        /// What the system said.
+        source: std::io::Error,
+    },
+    /// A file that cannot be taken: a folder, too large, or not UTF-8.
+    #[error("{}: {reason}", .path.display())]
+    File {
+        /// The file.
+        path: PathBuf,
+        /// Why (where the first bad byte is).
+        reason: String,
+    },
+    /// A batch table that cannot be read at all: nothing was run.
+    #[error("{}: {message}", .path.display())]
+    Table {
+        /// The table file.
+        path: PathBuf,
+        /// What is wrong, naming the column or line.
+        message: String,
+    },
+    /// The parameter file is malformed or out of range.
+    #[error("{0}")]
+    Spec(#[from] crate::spec::SpecError),
+}
+
+use crate::error::io_reason;
 use crate::spec::PairSpec;
-use std::path::Path;
+use std::path::{Path, PathBuf};
 
 /// Reads and parses a parameter file.
-pub fn read_spec(path: &Path) -> Result<PairSpec, Error> {
+pub fn read_spec(path: &Path) -> Result<PairSpec, InputError> {
     let text = read_text(path)?;
     Ok(crate::spec::parse_toml(&text)?)
 }
@@ -22,14 +55,14 @@ pub const MAX_INPUT_BYTES: u64 = 16 << 20;
 /// Reads a parameter file or table as UTF-8 text: a folder, a file above
 /// [`MAX_INPUT_BYTES`] or a byte that is not UTF-8 is refused, naming the
 /// file (and the line and column of the bad byte).
-pub fn read_text(path: &Path) -> Result<String, Error> {
+pub fn read_text(path: &Path) -> Result<String, InputError> {
     let bytes = read_input_bytes(path)?;
     String::from_utf8(bytes).map_err(|e| {
         let good = &e.as_bytes()[..e.utf8_error().valid_up_to()];
         let line = good.iter().filter(|&&b| b == b'\n').count() + 1;
         let line_start = good.iter().rposition(|&b| b == b'\n').map_or(0, |i| i + 1);
         let column = String::from_utf8_lossy(&good[line_start..]).chars().count() + 1;
-        Error::InputFile {
+        InputError::File {
             path: path.to_path_buf(),
             reason: format!(
                 "not UTF-8 text: byte 0x{:02X} at line {line}, column {column} (save the file as UTF-8)",
@@ -41,20 +74,20 @@ pub fn read_text(path: &Path) -> Result<String, Error> {
 
 /// Reads an input file's bytes: a folder or a file above
 /// [`MAX_INPUT_BYTES`] is refused, naming the file.
-pub fn read_input_bytes(path: &Path) -> Result<Vec<u8>, Error> {
-    let io = |source| Error::Io {
+pub fn read_input_bytes(path: &Path) -> Result<Vec<u8>, InputError> {
+    let io = |source| InputError::Io {
         path: path.to_path_buf(),
         source,
     };
     let meta = std::fs::metadata(path).map_err(io)?;
     if meta.is_dir() {
-        return Err(Error::InputFile {
+        return Err(InputError::File {
             path: path.to_path_buf(),
             reason: "is a folder; give a file".into(),
         });
     }
     if meta.len() > MAX_INPUT_BYTES {
-        return Err(Error::InputFile {
+        return Err(InputError::File {
             path: path.to_path_buf(),
             reason: format!(
                 "is {} bytes; parameter files and tables are at most {MAX_INPUT_BYTES} bytes",
@@ -67,7 +100,7 @@ pub fn read_input_bytes(path: &Path) -> Result<Vec<u8>, Error> {
 
 /// Refuses a file without `[section]` for a subcommand that needs it (the
 /// defaults alone would run with made-up drives and no load).
-pub fn require_section(file: &Path, section: &str, command: &str) -> Result<(), Error> {
+pub fn require_section(file: &Path, section: &str, command: &str) -> Result<(), InputError> {
     let text = read_text(file)?;
     let has = text
         .parse::<toml::Table>()
@@ -88,7 +121,7 @@ pub fn require_section(file: &Path, section: &str, command: &str) -> Result<(), 
 /// bad columns, or a stiffness that is not finite and positive is an error
 /// naming the key, the value and the path looked at (exit code 2), before
 /// any computation.
-pub fn read_fe_stiffness(mut spec: PairSpec, input: &Path) -> Result<PairSpec, Error> {
+pub fn read_fe_stiffness(mut spec: PairSpec, input: &Path) -> Result<PairSpec, InputError> {
     if let Some(crate::spec::MeshStiffness::Fe { path, table }) =
         &mut spec.simulation.mesh_stiffness
     {

@@ -6,7 +6,7 @@
 //! or repeated column, TOML syntax) is refused before anything runs. A row
 //! whose values are wrong only fails that row: its error is kept with it.
 
-use crate::error::Error;
+use super::InputError;
 use crate::spec::{self, PairSpec};
 use std::collections::HashMap;
 use std::path::{Path, PathBuf};
@@ -51,10 +51,10 @@ pub fn automatic_name(number: usize) -> String {
 }
 
 /// Reads a `.csv` or `.toml` table. Errors: the file cannot be read
-/// (exit code 2 if missing), or its layout is wrong ([`BatchError::Table`]).
-pub fn read_table(path: &Path) -> Result<Table, Error> {
+/// (exit code 2 if missing), or its layout is wrong ([`InputError::Table`]).
+pub fn read_table(path: &Path) -> Result<Table, InputError> {
     let bytes = super::read_input_bytes(path)?;
-    let refuse = |message: String| Error::Table {
+    let refuse = |message: String| InputError::Table {
         path: path.to_path_buf(),
         message,
     };

@@ -3,7 +3,7 @@
 //! its entry points.
 
 use crate::batch::{merge_summaries, run_batch, BatchOptions};
-use crate::error::Error;
+use crate::Error;
 use std::path::{Path, PathBuf};
 
 /// Builds every row of the table `options` names; returns the text to print.

@@ -3,7 +3,6 @@
 //! steps.csv, contact.csv, transmission_error.svg, contact_path.svg}.
 
 use crate::design::stated::{design_spec, Trust};
-use crate::error::Error;
 use crate::export::csv_text;
 use crate::export::folder::write_folder;
 use crate::kinematics::check::{check_budget, run, CheckOptions, CheckReport};
@@ -11,6 +10,7 @@ use crate::kinematics::mounting::Mounting;
 use crate::kinematics::plot::{contact_path_svg, transmission_error_svg};
 use crate::model::pair_models;
 use crate::spec::PairSpec;
+use crate::Error;
 use std::fmt::Write;
 use std::path::Path;
 

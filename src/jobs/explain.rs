@@ -5,8 +5,8 @@
 use crate::design::stated::{design_spec, Trust};
 use crate::design::PairDesign;
 use crate::drawing::drawing_files;
-use crate::error::Error;
 use crate::spec::PairSpec;
+use crate::Error;
 use std::path::{Path, PathBuf};
 
 /// Explains `spec`; returns the text to print (the table, or JSON).

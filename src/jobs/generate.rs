@@ -4,10 +4,10 @@
 //! run leaves neither a partial nor a stale output.
 
 use crate::design::stated::Trust;
-use crate::error::Error;
 use crate::export::folder::{write_folder_owning, Owned};
 use crate::pair::{build_pair_trusting, output_files_selected, owned_files, Outputs};
 use crate::spec::{Orientation, PairSpec};
+use crate::Error;
 use std::path::Path;
 
 /// The parameter file used when none is given (seed 001's 17:35 pair).

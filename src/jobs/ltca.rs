@@ -4,13 +4,13 @@
 //! pressure_peak_position.svg, transmission_error.svg}.
 
 use crate::design::stated::{design_spec, Trust};
-use crate::error::Error;
 use crate::export::csv_text;
 use crate::export::folder::write_folder;
 use crate::ltca::report::{json, text, LtcaReport};
 use crate::ltca::{LtcaSetup, Options};
 use crate::model::pair_models;
 use crate::spec::{PairSpec, SpecError};
+use crate::Error;
 use std::path::Path;
 
 /// What the user asked for on the command line.

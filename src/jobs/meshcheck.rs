@@ -1,11 +1,11 @@
 //! `bevelforge check --step A.step B.step`: the mesh-based cross-check job.
 
-use crate::error::Error;
 use crate::export::folder::write_folder;
 use crate::meshcheck::{
     clearance_sweep, pitch_asymmetry, step_text_mesh, MeshCheckError, MeshCheckOptions,
     MeshClearance, TriangleMesh,
 };
+use crate::Error;
 use std::fmt::Write;
 use std::path::{Path, PathBuf};
 

@@ -14,6 +14,7 @@
 pub mod batch;
 pub mod ccx;
 pub mod check;
+pub mod error;
 pub mod explain;
 pub mod fe;
 pub mod generate;

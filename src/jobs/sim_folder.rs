@@ -2,9 +2,9 @@
 //! job (`simulate.rs` and `simulate_multibody.rs`), so neither imports the
 //! other's file for it.
 
-use crate::error::Error;
 use crate::export::folder::write_folder;
 use crate::simcore::partial::SimOutputs;
+use crate::Error;
 use std::fmt::Write;
 use std::path::Path;
 

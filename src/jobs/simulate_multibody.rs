@@ -6,7 +6,6 @@
 
 use super::sim_folder::write_sim_outputs;
 use crate::design::stated::Trust;
-use crate::error::Error;
 use crate::export::csv_text;
 use crate::kinematics::Mounting;
 use crate::multibody::bearings::MultibodyState;
@@ -16,6 +15,7 @@ use crate::simcore::drives::Load;
 use crate::simcore::ode::StepStats;
 use crate::simcore::partial::{history_file, Completion, SimOutputs, StopNote};
 use crate::spec::PairSpec;
+use crate::Error;
 use indicatif::{ProgressBar, ProgressStyle};
 use serde::Serialize;
 use std::fmt::Write;

@@ -3,9 +3,9 @@
 //! OUT/NAME/stress.json.
 
 use crate::design::stated::Trust;
-use crate::error::Error;
 use crate::spec::PairSpec;
 use crate::stress::{rate, StressReport};
+use crate::Error;
 use std::fmt::Write;
 use std::path::{Path, PathBuf};
 

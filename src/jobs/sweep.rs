@@ -2,8 +2,8 @@
 //! [`crate::sweep`] (grid, points, surfaces, report); these are its entry
 //! points.
 
-use crate::error::Error;
 use crate::sweep::{merge, run_sweep, SweepOptions};
+use crate::Error;
 use std::path::{Path, PathBuf};
 
 /// Runs the sweep `options` names; returns the text to print.

@@ -292,7 +292,7 @@ pub fn check_budget(
     step: f64,
     rows: usize,
     range_given: bool,
-) -> Result<(), crate::error::Error> {
+) -> Result<(), crate::spec::SpecError> {
     let positions = (range / step).floor() + 1.0;
     let samples = positions * rows as f64;
     if samples.is_finite() && samples <= MAX_SAMPLES {
@@ -303,16 +303,14 @@ pub fn check_budget(
     } else {
         "--step-deg, --rows (the range is one gear revolution)"
     };
-    Err(crate::error::Error::Spec(
-        crate::spec::SpecError::OverBudget {
-            driver: driver.into(),
-            estimate: format!(
-                "{positions:.4e} roll positions ({:.4} deg in steps of {:.4e} deg) x {rows} rows",
-                range.to_degrees(),
-                step.to_degrees()
-            ),
-            limit: format!("{MAX_SAMPLES:e} positions x rows"),
-            advice: "take a coarser --step-deg, a shorter --range-deg or fewer --rows".into(),
-        },
-    ))
+    Err(crate::spec::SpecError::OverBudget {
+        driver: driver.into(),
+        estimate: format!(
+            "{positions:.4e} roll positions ({:.4} deg in steps of {:.4e} deg) x {rows} rows",
+            range.to_degrees(),
+            step.to_degrees()
+        ),
+        limit: format!("{MAX_SAMPLES:e} positions x rows"),
+        advice: "take a coarser --step-deg, a shorter --range-deg or fewer --rows".into(),
+    })
 }

@@ -20,5 +20,7 @@ pub mod plot;
 pub mod run;
 pub mod setup;
 
+pub use setup::SetupError;
+
 #[cfg(test)]
 mod tests;

@@ -23,7 +23,6 @@ use super::fe_stiffness::FeStiffnessInfo;
 use super::forces::{hertz_stiffness, ForceLaw};
 use super::friction::Friction;
 use crate::design::stated::{design_spec, Trust};
-use crate::error::Error;
 use crate::geom::V3;
 use crate::kinematics::{Mounting, TcaMesh};
 use crate::model::pair_models;
@@ -137,8 +136,23 @@ pub struct MultibodyModel {
     pub damping_rate: f64,
 }
 
+/// Why the multibody model cannot be set up: a parameter out of range or inconsistent, a pair that
+/// cannot be designed, or a tooth that cannot be built.
+#[derive(Debug, thiserror::Error)]
+pub enum SetupError {
+    /// A parameter (or option) is out of range or contradicts another.
+    #[error("{0}")]
+    Spec(#[from] crate::spec::SpecError),
+    /// The pair cannot be designed from these parameters.
+    #[error("{0}")]
+    Design(#[from] crate::design::DesignError),
+    /// The tooth or blank cannot be built.
+    #[error("{0}")]
+    Model(#[from] crate::model::ModelError),
+}
+
 /// Builds the model of `spec` in the nominal mounting.
-pub fn setup(spec: &PairSpec, trust: Trust) -> Result<MultibodyModel, Error> {
+pub fn setup(spec: &PairSpec, trust: Trust) -> Result<MultibodyModel, SetupError> {
     setup_mounted(spec, trust, &Mounting::default())
 }
 
@@ -148,7 +162,7 @@ pub fn setup_mounted(
     spec: &PairSpec,
     trust: Trust,
     mounting: &Mounting,
-) -> Result<MultibodyModel, Error> {
+) -> Result<MultibodyModel, SetupError> {
     let sim = &spec.simulation;
     let drives = crate::simcore::drives::drives(sim)?;
     if sim.contact_slices.fract() != 0.0 {

@@ -14,7 +14,6 @@ pub use files::{
 use crate::brep::{self, GearBrep};
 use crate::design::stated::{design_spec, Trust};
 use crate::design::PairDesign;
-use crate::error::Error;
 use crate::mass::{mass_properties, MassProperties};
 use crate::mesh::{mesh_gear, Mesh};
 use crate::model::{pair_models, GearModel};
@@ -49,18 +48,33 @@ pub struct PairResult {
     pub members: [MemberResult; 2],
 }
 
+/// Why a pair cannot be built: it cannot be designed, its tooth or blank
+/// cannot be made, or (a bug) its B-rep cannot.
+#[derive(Debug, thiserror::Error)]
+pub enum BuildError {
+    /// The pair cannot be designed from these parameters.
+    #[error("{0}")]
+    Design(#[from] crate::design::DesignError),
+    /// The tooth or blank cannot be built.
+    #[error("{0}")]
+    Model(#[from] crate::model::ModelError),
+    /// The B-rep could not be made (an internal failure).
+    #[error("{0}")]
+    Brep(#[from] crate::brep::BrepError),
+}
+
 /// Builds everything for `spec` (no files written); stated values that
 /// contradict the primary parameters are refused.
-pub fn build_pair(spec: &PairSpec) -> Result<PairResult, Error> {
+pub fn build_pair(spec: &PairSpec) -> Result<PairResult, BuildError> {
     build_pair_trusting(spec, Trust::Primary)
 }
 
 /// [`build_pair`], with [`Trust::Stated`] building from the stated values.
-pub fn build_pair_trusting(spec: &PairSpec, trust: Trust) -> Result<PairResult, Error> {
+pub fn build_pair_trusting(spec: &PairSpec, trust: Trust) -> Result<PairResult, BuildError> {
     let design = design_spec(spec, trust)?;
     let [pm, gm] = pair_models(&design, spec)?;
     let density = member_densities(spec);
-    let build = |model: GearModel, density: f64| -> Result<MemberResult, Error> {
+    let build = |model: GearModel, density: f64| -> Result<MemberResult, BuildError> {
         let brep = if spec.output.exact_edges {
             brep::build_exact_edges(&model, FIT_TARGET)?
         } else {

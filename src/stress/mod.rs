@@ -16,7 +16,6 @@ pub mod iso10300;
 pub mod materials;
 
 use crate::design::stated::{design_spec, Trust};
-use crate::error::Error;
 use crate::spec::{LoadUnits, PairSpec, SpecError};
 use serde::Serialize;
 
@@ -58,8 +57,23 @@ pub struct StressReport {
     pub warnings: Vec<String>,
 }
 
+/// Why a pair cannot be rated: a parameter out of range or inconsistent, a pair that
+/// cannot be designed, or a tooth that cannot be built.
+#[derive(Debug, thiserror::Error)]
+pub enum StressError {
+    /// A parameter (or option) is out of range or contradicts another.
+    #[error("{0}")]
+    Spec(#[from] crate::spec::SpecError),
+    /// The pair cannot be designed from these parameters.
+    #[error("{0}")]
+    Design(#[from] crate::design::DesignError),
+    /// The tooth or blank cannot be built.
+    #[error("{0}")]
+    Model(#[from] crate::model::ModelError),
+}
+
 /// Rates `spec` under its `[load]`; errors name the missing key (exit 2).
-pub fn rate(spec: &PairSpec, trust: Trust) -> Result<StressReport, Error> {
+pub fn rate(spec: &PairSpec, trust: Trust) -> Result<StressReport, StressError> {
     let d = design_spec(spec, trust)?;
     let load = &spec.load;
     let ratio = d.gear.teeth as f64 / d.pinion.teeth as f64;

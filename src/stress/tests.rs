@@ -146,7 +146,7 @@ fn iso_factors_by_hand_on_seed001() {
 fn load_keys_are_checked() {
     let spec = template("seed000_miter_35x35.toml");
     let e = rate(&spec, Trust::Primary).unwrap_err();
-    assert_eq!(e.exit_code(), 2);
+    assert!(matches!(e, super::StressError::Spec(_)), "{e}"); // exit code 2
     assert!(e.to_string().contains("load.torque_pinion"));
     let mut us = template("seed000_miter_stress.toml");
     us.load.units = LoadUnits::Us;

@@ -19,8 +19,8 @@ pub mod points;
 
 use crate::batch::progress::Progress;
 use crate::batch::{BatchError, Shard};
-use crate::error::Error;
 use crate::spec::SpecError;
+use crate::Error;
 use output::SweepSummary;
 use points::{PointLine, PointStatus};
 use rayon::prelude::*;

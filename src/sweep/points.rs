@@ -8,12 +8,12 @@ use super::config::{
     SHAFT_ANGLE_SUPPLEMENT,
 };
 use crate::design::stated::{design_spec, Trust};
-use crate::error::Error;
 use crate::kinematics::{CheckOptions, Mounting};
 use crate::mass::mass_properties;
 use crate::model::pair_models;
 use crate::spec::{PairSpec, SimulationSpec, SpecError};
 use crate::stress::materials::member_densities;
+use crate::Error;
 use serde::{Deserialize, Serialize};
 use serde_json::json;
 use std::f64::consts::TAU;

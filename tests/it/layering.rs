@@ -15,8 +15,13 @@ use crate::helpers::repo;
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
-/// Modules every layer may use, which are not in the order themselves.
+/// Modules every layer may use, which are not in the order themselves; they
+/// may use no layer at all (an arrow from them into any layer points up).
 const BESIDE: &[&str] = &["error"];
+
+/// Items the crate root re-exports, with the module they live in (an arrow
+/// to `crate::Error` is an arrow to `jobs`).
+const ROOT_ITEMS: &[(&str, &str)] = &[("Error", "jobs")];
 
 /// Documented exceptions (see ARCHITECTURE.md), as (file under src/, what
 /// it may do). None today: the FE job and its `ccx` runner moved into
@@ -153,6 +158,15 @@ fn used_modules(code: &str) -> Vec<String> {
     out
 }
 
+/// The module a `crate::NAME` names: NAME itself, or the home of a root
+/// re-export ([`ROOT_ITEMS`]).
+fn root_item(name: &str) -> &str {
+    ROOT_ITEMS
+        .iter()
+        .find(|(item, _)| *item == name)
+        .map_or(name, |(_, home)| home)
+}
+
 fn module_of(rel: &Path) -> String {
     let first = rel
         .components()
@@ -176,6 +190,15 @@ fn violations(layers: &Layers, src: &Path) -> Vec<String> {
         }
         let module = module_of(&rel);
         if BESIDE.contains(&module.as_str()) {
+            let code = code(&std::fs::read_to_string(src.join(&rel)).unwrap());
+            for used in used_modules(&code) {
+                let used = root_item(&used);
+                if used != module && layers.rank.contains_key(used) {
+                    bad.push(format!(
+                        "src/{key}: `{module}` stands beside the layers (every module uses it) and may use none of them, but uses `crate::{used}` (an arrow from `{module}` points up)"
+                    ));
+                }
+            }
             continue;
         }
         let Some(&own) = layers.rank.get(&module) else {
@@ -186,6 +209,7 @@ fn violations(layers: &Layers, src: &Path) -> Vec<String> {
         };
         let code = code(&std::fs::read_to_string(src.join(&rel)).unwrap());
         for used in used_modules(&code) {
+            let used = root_item(&used).to_string();
             if used == module || BESIDE.contains(&used.as_str()) {
                 continue;
             }
@@ -393,9 +417,32 @@ fn the_checker_finds_an_upward_arrow_and_io() {
         "use crate::stress::rate;\nfn g() { std::fs::read(\"a\"); }\n",
     )
     .unwrap();
+    // `error` beside the layers naming an analysis's type, and an analysis
+    // returning the jobs' `crate::Error`: both point up.
+    std::fs::write(
+        dir.join("error.rs"),
+        "pub enum E { Stress(crate::stress::StressError) }\n",
+    )
+    .unwrap();
+    std::fs::write(
+        dir.join("stress/rate.rs"),
+        "fn r() -> Result<(), crate::Error> { Ok(()) }\n",
+    )
+    .unwrap();
     let bad = violations(&layers, &dir);
     let _ = std::fs::remove_dir_all(&dir);
-    assert_eq!(bad.len(), 2, "{bad:#?}");
+    assert_eq!(bad.len(), 4, "{bad:#?}");
+    assert!(
+        bad[0].contains("src/error.rs") && bad[0].contains("an arrow from `error` points up"),
+        "{}",
+        bad[0]
+    );
+    assert!(
+        bad[3].contains("src/stress/rate.rs") && bad[3].contains("`stress` uses `crate::jobs`"),
+        "{}",
+        bad[3]
+    );
+    let bad = bad[1..3].to_vec();
     assert!(bad[0].contains("`stress` uses `crate::jobs`"), "{}", bad[0]);
     assert!(
         bad[1].contains("src/stress/mod.rs") && bad[1].contains("println!"),
