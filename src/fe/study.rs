@@ -12,7 +12,6 @@ use super::report::{Analytic, DynamicReport, FeReport};
 use super::results::FePositionResult;
 use crate::design::stated::{design_spec, Trust};
 use crate::design::PairDesign;
-use crate::error::Error;
 use crate::kinematics::Mounting;
 use crate::model::{pair_models, GearModel};
 use crate::spec::{PairSpec, SpecError};
@@ -53,6 +52,32 @@ pub const RAMP_INCREMENTS: usize = 2;
 /// the transient's output increment (one K-th of a mesh cycle at the
 /// file's speed).
 pub const MAX_DYNAMIC_POSITIONS: usize = 10_000;
+
+/// Why an FE study cannot be set up: a bad option or parameter, a pair
+/// that cannot be designed, or a tooth that cannot be built.
+#[derive(Debug, thiserror::Error)]
+pub enum StudyError {
+    /// An option or parameter is out of range or contradicts another.
+    #[error("{0}")]
+    Spec(#[from] SpecError),
+    /// The pair cannot be designed from these parameters.
+    #[error("{0}")]
+    Design(#[from] crate::design::DesignError),
+    /// The tooth or blank cannot be built.
+    #[error("{0}")]
+    Model(#[from] crate::model::ModelError),
+}
+
+impl From<crate::stress::StressError> for StudyError {
+    fn from(e: crate::stress::StressError) -> StudyError {
+        use crate::stress::StressError as S;
+        match e {
+            S::Spec(e) => StudyError::Spec(e),
+            S::Design(e) => StudyError::Design(e),
+            S::Model(e) => StudyError::Model(e),
+        }
+    }
+}
 
 /// Parses `--mesh`.
 pub fn parse_level(s: &str) -> Result<Level, SpecError> {
@@ -184,7 +209,7 @@ pub struct FeStudy {
 impl FeStudy {
     /// Checks the request (exit 2 on a bad one, before any computation),
     /// rates and designs the pair and sets up every position.
-    pub fn new(spec: &PairSpec, trust: Trust, req: &FeRequest) -> Result<Self, Error> {
+    pub fn new(spec: &PairSpec, trust: Trust, req: &FeRequest) -> Result<Self, StudyError> {
         validate(req)?;
         let rating = crate::stress::rate(spec, trust)?;
         let design = design_spec(spec, trust)?;

@@ -9,7 +9,7 @@
 
 use super::ccx::{check_solver, run_ccx, CcxOutput};
 use crate::design::stated::Trust;
-use crate::error::Error;
+use crate::Error;
 use crate::export::Files;
 use crate::fe::report::{outputs, DynamicReport};
 use crate::fe::results::read_position;
