@@ -50,6 +50,10 @@ timed() { # NAME COMMAND...: runs COMMAND, prints its time
     fi
 }
 
+if ! command -v ccx >/dev/null 2>&1 && [ "$(id -u)" = 0 ]; then
+    timed "install calculix-ccx" bash -c '(apt-get update && apt-get install -y calculix-ccx) >/dev/null'
+fi
+
 tier_start=$SECONDS
 timed "fmt" "${CARGO[@]}" fmt --check
 timed "clippy" "${CARGO[@]}" clippy --release --locked --all-targets -- -D warnings
@@ -61,9 +65,6 @@ echo "== fast tier: ok in $((SECONDS - tier_start)) s"
 [ "$QUICK" = 1 ] && exit 0
 
 tier_start=$SECONDS
-if ! command -v ccx >/dev/null 2>&1 && [ "$(id -u)" = 0 ]; then
-    timed "install calculix-ccx" bash -c '(apt-get update && apt-get install -y calculix-ccx) >/dev/null'
-fi
 # The venv once, before the suites that share it start.
 timed "interop venv" bash -c 'tools/ensure_venv.sh >/dev/null'
 # The test binary once (built by the fast tier already; a no-op then), so the parallel runs below do not build it twice.
