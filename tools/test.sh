@@ -8,7 +8,9 @@
 # every target; the unit tests and the integration tests that need neither
 # CalculiX nor the OpenCascade venv (the CLI, every command, layering, the
 # outputs guard, the README); then the hostile-input corpus on its own (it
-# runs two cases at a time against a 10 s hang limit, so it gets the cores).
+# runs two cases at a time against a 10 s hang limit, so it gets the cores);
+# the doc tests; the relative links of the README and the book
+# (tools/check_links.py; tools/book.sh builds the HTML with mdBook).
 #
 # Slow tier: the exchange and interop suites (OpenCascade, lib3mf, trimesh
 # in the venv tools/ensure_venv.sh makes once, before they start) and the
@@ -61,6 +63,7 @@ timed "unit tests (without FE)" "${TEST[@]}" --lib --bins -- --skip fe::
 timed "integration tests (without FE, exchange, interop)" "${TEST[@]}" --test it -- "${SLOW_SKIP[@]}"
 timed "hostile-input corpus" "${TEST[@]}" --test it -- hostile_corpus::
 timed "doc tests" "${TEST[@]}" --doc
+timed "book links" python3 tools/check_links.py
 echo "== fast tier: ok in $((SECONDS - tier_start)) s"
 [ "$QUICK" = 1 ] && exit 0
 
