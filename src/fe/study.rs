@@ -85,7 +85,11 @@ pub fn parse_level(s: &str) -> Result<Level, SpecError> {
         "coarse" => Ok(Level::Coarse),
         "medium" => Ok(Level::Medium),
         "fine" => Ok(Level::Fine),
-        _ => Err(SpecError::out_of_range("--mesh", s, "coarse, medium or fine")),
+        _ => Err(SpecError::out_of_range(
+            "--mesh",
+            s,
+            "coarse, medium or fine",
+        )),
     }
 }
 
@@ -111,7 +115,11 @@ pub fn validate(r: &FeRequest) -> Result<(), SpecError> {
             ));
         }
     } else if !(1..=24).contains(&r.positions) {
-        return Err(SpecError::out_of_range("--positions", r.positions.to_string(), "1 to 24"));
+        return Err(SpecError::out_of_range(
+            "--positions",
+            r.positions.to_string(),
+            "1 to 24",
+        ));
     }
     if let Some(roll) = r.roll_deg {
         if !(roll.is_finite() && roll.abs() <= 360.0) {
@@ -123,12 +131,20 @@ pub fn validate(r: &FeRequest) -> Result<(), SpecError> {
         }
     }
     if !(1..=7).contains(&r.teeth) {
-        return Err(SpecError::out_of_range("--teeth", r.teeth.to_string(), "1 to 7"));
+        return Err(SpecError::out_of_range(
+            "--teeth",
+            r.teeth.to_string(),
+            "1 to 7",
+        ));
     }
     r.mounting.check_errors()?;
     if let Some(mu) = r.friction {
         if !(0.0..=0.5).contains(&mu) {
-            return Err(SpecError::out_of_range("--friction", mu.to_string(), "0 to 0.5"));
+            return Err(SpecError::out_of_range(
+                "--friction",
+                mu.to_string(),
+                "0 to 0.5",
+            ));
         }
     }
     if let Some(n) = r.dynamic_increments {
@@ -140,7 +156,11 @@ pub fn validate(r: &FeRequest) -> Result<(), SpecError> {
             ));
         }
         if !(1..=240).contains(&n) {
-            return Err(SpecError::out_of_range("--dynamic-increments", n.to_string(), "1 to 240"));
+            return Err(SpecError::out_of_range(
+                "--dynamic-increments",
+                n.to_string(),
+                "1 to 240",
+            ));
         }
     }
     let per_solve = 2 * r.teeth * r.level.elements_per_tooth();

@@ -9,13 +9,13 @@
 
 use super::ccx::{check_solver, run_ccx, CcxOutput};
 use crate::design::stated::Trust;
-use crate::Error;
 use crate::export::Files;
 use crate::fe::report::{outputs, DynamicReport};
 use crate::fe::results::read_position;
 use crate::fe::study::FeStudy;
 use crate::fe::{dat, frd};
 use crate::spec::PairSpec;
+use crate::Error;
 use std::path::Path;
 
 pub use crate::fe::study::{
