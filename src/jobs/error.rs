@@ -130,6 +130,7 @@ impl From<crate::pair::BuildError> for Error {
     fn from(e: crate::pair::BuildError) -> Error {
         use crate::pair::BuildError as B;
         match e {
+            B::Spec(e) => Error::Spec(e),
             B::Design(e) => Error::Design(e),
             B::Model(e) => Error::Model(e),
             B::Brep(e) => Error::Brep(e),

@@ -8,7 +8,7 @@ pub mod files;
 
 pub use files::{
     assembly_step_text, member_part, member_step_text, member_stl_bytes, output_files,
-    output_files_selected, owned_files, report_json, Outputs, PLATE_GAP, STAMP_FILE,
+    output_files_selected, owned_files, report_json, Outputs, PLATE_COLOURS, PLATE_GAP, STAMP_FILE,
 };
 
 use crate::brep::{self, GearBrep};
@@ -17,6 +17,7 @@ use crate::design::PairDesign;
 use crate::mass::{mass_properties, MassProperties};
 use crate::mesh::{mesh_gear, Mesh};
 use crate::model::{pair_models, GearModel};
+use crate::export::orient;
 use crate::spec::PairSpec;
 use truck_modeling::{Matrix4, Rad, Vector3};
 
@@ -36,6 +37,8 @@ pub struct MemberResult {
     pub mass: MassProperties,
     /// The STL mesh.
     pub mesh: Mesh,
+    /// Its print pose: the planar face it is printed on, chosen by support.
+    pub print: orient::PrintPose,
 }
 
 /// A built pair.
@@ -52,6 +55,9 @@ pub struct PairResult {
 /// cannot be made, or (a bug) its B-rep cannot.
 #[derive(Debug, thiserror::Error)]
 pub enum BuildError {
+    /// A parameter is out of range (a forced print face the blank lacks).
+    #[error("{0}")]
+    Spec(#[from] crate::spec::SpecError),
     /// The pair cannot be designed from these parameters.
     #[error("{0}")]
     Design(#[from] crate::design::DesignError),
@@ -73,6 +79,7 @@ pub fn build_pair(spec: &PairSpec) -> Result<PairResult, BuildError> {
 pub fn build_pair_trusting(spec: &PairSpec, trust: Trust) -> Result<PairResult, BuildError> {
     let design = design_spec(spec, trust)?;
     let [pm, gm] = pair_models(&design, spec)?;
+    check_print_faces(spec, [&pm, &gm])?;
     let density = member_densities(spec);
     let build = |model: GearModel, density: f64| -> Result<MemberResult, BuildError> {
         let brep = if spec.output.exact_edges {
@@ -82,11 +89,20 @@ pub fn build_pair_trusting(spec: &PairSpec, trust: Trust) -> Result<PairResult, 
         };
         let mass = mass_properties(&model, density);
         let mesh = mesh_gear(&model, spec.output.stl_tolerance);
+        let force = spec.output.print_face[model.member as usize].role();
+        let print = orient::choose(
+            &model,
+            &mesh,
+            spec.output.print_overhang.to_degrees(),
+            force,
+        )
+        .expect("forced print faces are checked before the build");
         Ok(MemberResult {
             model,
             brep,
             mass,
             mesh,
+            print,
         })
     };
     // The two members share nothing: build them on both cores (the bytes
@@ -97,6 +113,32 @@ pub fn build_pair_trusting(spec: &PairSpec, trust: Trust) -> Result<PairResult, 
         design,
         members: [pinion?, gear?],
     })
+}
+
+/// Refuses, before any geometry is built, a forced print face
+/// (`output.print_face_*`) that the member's blank does not have.
+fn check_print_faces(spec: &PairSpec, models: [&GearModel; 2]) -> Result<(), BuildError> {
+    for model in models {
+        let k = model.member as usize;
+        let Some(role) = spec.output.print_face[k].role() else {
+            continue;
+        };
+        let faces = orient::rest_faces(model);
+        if !faces.iter().any(|f| f.face == role) {
+            let mut have: Vec<&str> = faces.iter().map(|f| f.face).collect();
+            have.dedup();
+            return Err(BuildError::Spec(crate::spec::SpecError::OutOfRange {
+                key: format!("output.print_face_{}", model.member.name()),
+                value: role.into(),
+                allowed: format!(
+                    "auto or a planar face of this {}'s blank: {}",
+                    model.member.name(),
+                    have.join(", ")
+                ),
+            }));
+        }
+    }
+    Ok(())
 }
 
 /// Rotation that places the gear in the pair frame: its axis in the XZ plane
@@ -112,3 +154,4 @@ pub fn gear_axis_in_pair_frame(design: &PairDesign) -> Vector3 {
     let m = gear_placement(design);
     Vector3::new(m[2][0], m[2][1], m[2][2])
 }
+

@@ -5,7 +5,7 @@
 
 use super::types::{
     BlankSpec, EndFaces, FileFormats, LoadSpec, MaterialSpec, Orientation, OutputSpec, PairParams,
-    PairSpec, ProfileKind, StatedValues, ToothSystem,
+    PairSpec, PrintFace, ProfileKind, StatedValues, ToothSystem,
 };
 
 /// The spec being filled in. Keyway parts wait here until both are known.
@@ -65,6 +65,8 @@ impl Draft {
                 orientation: Orientation::Cad,
                 exact_edges: true,
                 formats: FileFormats::ALL,
+                print_overhang: 0.0,
+                print_face: [PrintFace::Auto; 2],
             },
             stated: StatedValues::default(),
             simulation: super::simulation::SimulationSpec::placeholder(),
