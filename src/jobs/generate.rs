@@ -13,7 +13,6 @@ use std::path::Path;
 /// The parameter file used when none is given (seed 001's 17:35 pair).
 pub const DEFAULT_TEMPLATE: &str = include_str!("../../templates/seed001_17x35.toml");
 
-
 /// What `bevelforge generate` was asked for beyond the parameter file.
 #[derive(Debug, Clone, Copy)]
 pub struct GenerateRequest {

@@ -14,10 +14,10 @@ pub use files::{
 use crate::brep::{self, GearBrep};
 use crate::design::stated::{design_spec, Trust};
 use crate::design::PairDesign;
+use crate::export::orient;
 use crate::mass::{mass_properties, MassProperties};
 use crate::mesh::{mesh_gear, Mesh};
 use crate::model::{pair_models, GearModel};
-use crate::export::orient;
 use crate::spec::PairSpec;
 use truck_modeling::{Matrix4, Rad, Vector3};
 
@@ -154,4 +154,3 @@ pub fn gear_axis_in_pair_frame(design: &PairDesign) -> Vector3 {
     let m = gear_placement(design);
     Vector3::new(m[2][0], m[2][1], m[2][2])
 }
-
