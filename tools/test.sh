@@ -14,7 +14,8 @@
 #
 # Slow tier: the exchange and interop suites (OpenCascade, lib3mf, trimesh
 # in the venv tools/ensure_venv.sh makes once, before they start) and the
-# Python package's pytest suite (tools/python_test.sh) run side by side;
+# Python package's pytest suites (tools/python_test.sh, in venvs of their
+# own: cadquery 2.8, build123d 0.13) run side by side;
 # then the FE suite (tests/it/fe.rs and src/fe's unit tests: CalculiX)
 # alone, since ccx wants both cores. CI (Debian, root) installs ccx when it
 # is missing, so the README's two commands stay two.
