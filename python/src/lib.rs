@@ -327,8 +327,8 @@ fn simulate_files<'py>(
 /// reader for every input; refusals name the file).
 #[pyfunction]
 fn read_input(py: Python<'_>, path: PathBuf) -> PyResult<String> {
-    py.detach(|| generate::read_text(&path))
-        .map_err(|e| to_py(py, e))
+    py.detach(|| bevelforge::input::read_text(&path))
+        .map_err(|e| to_py(py, e.into()))
 }
 
 /// Whether a parameter file's text sets the top-level key `key`.
@@ -475,7 +475,7 @@ impl NativePair {
     /// of `pair.step`): the 4x4 homogeneous matrix, row-major, mm; the same
     /// numbers as report.json's `gear_placement_in_pair_frame`.
     fn gear_placement(&self) -> Vec<f64> {
-        let m = generate::gear_placement(&self.result.design);
+        let m = pair::gear_placement(&self.result.design);
         // cgmath stores columns: m[j][i] is row i, column j.
         (0..16).map(|k| m[k % 4][k / 4]).collect()
     }
