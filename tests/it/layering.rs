@@ -29,6 +29,12 @@ const ROOT_ITEMS: &[(&str, &str)] = &[("Error", "jobs")];
 const ALLOWED_IO: &[&str] = &[];
 const ALLOWED_ARROWS: &[(&str, &str)] = &[];
 
+/// Circles between two files still to be untangled, each with its reason.
+/// `fe/report.rs` assembles the FE files and calls `fe/plot.rs`, which
+/// reads `FeReport` from it: landed by issue 22 while this check was
+/// written; the fix is the files' assembly in a third file (`fe/files.rs`).
+const ALLOWED_CIRCLES: &[(&str, &str)] = &[("fe/plot.rs", "fe/report.rs")];
+
 /// What an analysis (or geometry) module may not contain.
 const FORBIDDEN: &[&str] = &[
     "std::fs",
@@ -336,6 +342,7 @@ fn file_circles(src: &Path) -> Vec<String> {
     arrows
         .iter()
         .filter(|(a, b)| a < b && arrows.contains(&(b.clone(), a.clone())))
+        .filter(|(a, b)| !ALLOWED_CIRCLES.contains(&(a.as_str(), b.as_str())))
         .map(|(a, b)| format!("src/{a} <-> src/{b}: the two files use each other (move what both need into a third, lower file)"))
         .collect()
 }
