@@ -2,11 +2,13 @@
 //!
 //! Layers, top first; an arrow only points down (a module uses its own
 //! layer and those below it, never one above). The order is ARCHITECTURE.md's
-//! and `tests/layering.rs` checks it; only the (I/O) layers read files, write
+//! and `tests/it/layering.rs` checks it; only the (I/O) layers read files, write
 //! files or print.
 //!
 //! - `cli` (I/O): the command line; hands each subcommand to its job.
 //! - `jobs`, `batch`, `sweep` (I/O): the job layer, one module per subcommand.
+//! - `input` (I/O): reading parameter files and tables (batch, FE stiffness).
+//! - `pair`: the built pair (`build_pair`) and its files' bytes, in memory.
 //! - `fe`, `multibody`: FE contact analysis (CalculiX); the multibody model.
 //! - `ltca`, `dynamics`: loaded tooth contact analysis; the lumped model.
 //! - `simcore`: the simulation core both dynamic models run on (integrators, run loop, drives).
@@ -21,8 +23,10 @@
 //! - `spec`: parameter files.
 //! - `geom`: numerics (quadrature, roots).
 //!
-//! `error` (the crate-wide error, wrapping each layer's own) stands beside
-//! them: every module may use it. Units inside: mm, rad, kg.
+//! `error` (the reading of an I/O error) stands beside them: every module
+//! may use it and it uses none. Each analysis returns its own error type;
+//! `crate::Error` (`jobs::error`), what stops a command, is the jobs'.
+//! Units inside: mm, rad, kg.
 
 #![warn(missing_docs)]
 
@@ -36,6 +40,7 @@ pub mod error;
 pub mod export;
 pub mod fe;
 pub mod geom;
+pub mod input;
 pub mod jobs;
 pub mod kinematics;
 pub mod ltca;
@@ -44,10 +49,11 @@ pub mod mesh;
 pub mod meshcheck;
 pub mod model;
 pub mod multibody;
+pub mod pair;
 pub mod simcore;
 pub mod spec;
 pub mod stress;
 pub mod sweep;
 pub mod tooth;
 
-pub use error::Error;
+pub use jobs::error::Error;

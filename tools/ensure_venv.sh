@@ -2,7 +2,7 @@
 # Create (once) one of the project's Python venvs and print the path of its
 # python as the last line of stdout.
 #
-#   tools/ensure_venv.sh            # interop: target/interop-venv (tests/interop.rs)
+#   tools/ensure_venv.sh            # interop: target/interop-venv (tests/it/interop.rs)
 #   tools/ensure_venv.sh cq         # CadQuery: target/cq-venv (tools/python_test.sh)
 #   tools/ensure_venv.sh b3d        # build123d: target/b3d-venv (tools/python_test.sh)
 #   BEVELFORGE_VENV=/some/dir tools/ensure_venv.sh [KIND]
@@ -13,7 +13,7 @@
 #
 # interop: cadquery-ocp (the STEP reader of record), trimesh (STL checks; it
 # needs only numpy for what occ_check.py asks of it) and lib3mf (the 3MF
-# Consortium's reader, for tests/exchange.rs).
+# Consortium's reader, for tests/it/exchange.rs).
 # cq / b3d: the CAD library, and what the Python tests use: pytest, maturin
 # (builds the wheel), mypy (stubtest and --strict on the examples), trimesh,
 # tqdm (the progress bar) and dask.distributed (bevelforge.distributed).

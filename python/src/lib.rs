@@ -10,7 +10,8 @@
 //! interpreter released (`Python::detach`), so other Python threads go on.
 
 use bevelforge::design::stated::Trust;
-use bevelforge::jobs::generate::{self, PairResult};
+use bevelforge::export::folder as output_folder;
+use bevelforge::pair::{self, PairResult};
 use bevelforge::spec::{PairSpec, SpecError};
 use bevelforge::Error;
 use pyo3::exceptions::{PyRuntimeError, PyValueError};
@@ -171,7 +172,7 @@ fn stress_json(py: Python<'_>, text: &str, trust_stated: bool) -> PyResult<Strin
     let spec = parse(py, text)?;
     let t = trust(trust_stated);
     let rated = py.detach(|| bevelforge::stress::rate(&spec, t));
-    let r = rated.map_err(|e| to_py(py, e))?;
+    let r = rated.map_err(|e| to_py(py, e.into()))?;
     Ok(bevelforge::jobs::stress::json(&r))
 }
 
@@ -326,8 +327,8 @@ fn simulate_files<'py>(
 /// reader for every input; refusals name the file).
 #[pyfunction]
 fn read_input(py: Python<'_>, path: PathBuf) -> PyResult<String> {
-    py.detach(|| generate::read_text(&path))
-        .map_err(|e| to_py(py, e))
+    py.detach(|| bevelforge::input::read_text(&path))
+        .map_err(|e| to_py(py, e.into()))
 }
 
 /// Whether a parameter file's text sets the top-level key `key`.
@@ -370,8 +371,8 @@ impl NativePair {
     fn new(py: Python<'_>, text: &str, trust_stated: bool) -> PyResult<Self> {
         let spec = parse(py, text)?;
         let t = trust(trust_stated);
-        let built = py.detach(|| generate::build_pair_trusting(&spec, t));
-        let result = built.map_err(|e| to_py(py, e))?;
+        let built = py.detach(|| pair::build_pair_trusting(&spec, t));
+        let result = built.map_err(|e| to_py(py, e.into()))?;
         Ok(NativePair {
             result,
             trust_stated,
@@ -392,7 +393,7 @@ impl NativePair {
 
     /// `report.json` as `generate` writes it.
     fn report_json(&self) -> String {
-        generate::report_json(&self.result)
+        pair::report_json(&self.result)
     }
 
     /// The derived numbers as `explain --json` prints them.
@@ -410,12 +411,12 @@ impl NativePair {
     /// One member's STEP text (`pinion.step` or `gear.step`).
     fn step(&self, py: Python<'_>, member: usize) -> PyResult<String> {
         let m = member_index(member)?;
-        Ok(py.detach(|| generate::member_step_text(&self.result.members[m])))
+        Ok(py.detach(|| pair::member_step_text(&self.result.members[m])))
     }
 
     /// `pair.step`: both members, the gear in mesh position.
     fn assembly_step(&self, py: Python<'_>) -> String {
-        py.detach(|| generate::assembly_step_text(&self.result))
+        py.detach(|| pair::assembly_step_text(&self.result))
     }
 
     /// One member's STL bytes at the pair's tolerance (`None`) or another
@@ -432,7 +433,7 @@ impl NativePair {
         let mesh = self.mesh_at(py, m, tolerance)?;
         let bytes = py.detach(|| {
             let mesh = mesh.as_ref().unwrap_or(&self.result.members[m].mesh);
-            generate::member_stl_bytes(&self.result.spec, &self.result.members[m], mesh, ascii)
+            pair::member_stl_bytes(&self.result.spec, &self.result.members[m], mesh, ascii)
         });
         Ok(PyBytes::new(py, &bytes))
     }
@@ -474,7 +475,7 @@ impl NativePair {
     /// of `pair.step`): the 4x4 homogeneous matrix, row-major, mm; the same
     /// numbers as report.json's `gear_placement_in_pair_frame`.
     fn gear_placement(&self) -> Vec<f64> {
-        let m = generate::gear_placement(&self.result.design);
+        let m = pair::gear_placement(&self.result.design);
         // cgmath stores columns: m[j][i] is row i, column j.
         (0..16).map(|k| m[k % 4][k / 4]).collect()
     }
@@ -506,16 +507,16 @@ impl NativePair {
     ) -> PyResult<Vec<PathBuf>> {
         let outputs = outputs(py, &formats)?;
         let written = py.detach(|| {
-            let files = generate::output_files_selected(&self.result, &outputs);
+            let files = pair::output_files_selected(&self.result, &outputs);
             // As generate: NAME/ may hold other jobs' folders (check/, ...).
-            let owned = bevelforge::batch::owned_files();
-            generate::write_folder_owning(
+            let owned = bevelforge::pair::owned_files();
+            output_folder::write_folder_owning(
                 &directory.join(&self.result.spec.name),
                 &files,
-                generate::Owned::Names(&owned),
+                output_folder::Owned::Names(&owned),
             )
         });
-        written.map_err(|e| to_py(py, e))
+        written.map_err(|e| to_py(py, e.into()))
     }
 }
 
@@ -553,8 +554,8 @@ impl NativePair {
 }
 
 /// The output selection from format names, each refused by name if unknown.
-fn outputs(py: Python<'_>, formats: &[String]) -> PyResult<generate::Outputs> {
-    let mut o = generate::Outputs {
+fn outputs(py: Python<'_>, formats: &[String]) -> PyResult<pair::Outputs> {
+    let mut o = pair::Outputs {
         step: false,
         stl: false,
         threemf: false,
@@ -597,7 +598,7 @@ fn build_many(py: Python<'_>, texts: Vec<String>, trust_stated: bool) -> PyResul
             .par_iter()
             .map(|text| {
                 let spec = bevelforge::spec::parse_toml(text)?;
-                generate::build_pair_trusting(&spec, t)
+                Ok(pair::build_pair_trusting(&spec, t)?)
             })
             .collect()
     });

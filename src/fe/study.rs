@@ -12,7 +12,6 @@ use super::report::{Analytic, DynamicReport, FeReport};
 use super::results::FePositionResult;
 use crate::design::stated::{design_spec, Trust};
 use crate::design::PairDesign;
-use crate::error::Error;
 use crate::kinematics::Mounting;
 use crate::model::{pair_models, GearModel};
 use crate::spec::{PairSpec, SpecError};
@@ -54,11 +53,29 @@ pub const RAMP_INCREMENTS: usize = 2;
 /// file's speed).
 pub const MAX_DYNAMIC_POSITIONS: usize = 10_000;
 
-fn bad(key: &str, value: String, allowed: &str) -> SpecError {
-    SpecError::OutOfRange {
-        key: key.into(),
-        value,
-        allowed: allowed.into(),
+/// Why an FE study cannot be set up: a bad option or parameter, a pair
+/// that cannot be designed, or a tooth that cannot be built.
+#[derive(Debug, thiserror::Error)]
+pub enum StudyError {
+    /// An option or parameter is out of range or contradicts another.
+    #[error("{0}")]
+    Spec(#[from] SpecError),
+    /// The pair cannot be designed from these parameters.
+    #[error("{0}")]
+    Design(#[from] crate::design::DesignError),
+    /// The tooth or blank cannot be built.
+    #[error("{0}")]
+    Model(#[from] crate::model::ModelError),
+}
+
+impl From<crate::stress::StressError> for StudyError {
+    fn from(e: crate::stress::StressError) -> StudyError {
+        use crate::stress::StressError as S;
+        match e {
+            S::Spec(e) => StudyError::Spec(e),
+            S::Design(e) => StudyError::Design(e),
+            S::Model(e) => StudyError::Model(e),
+        }
     }
 }
 
@@ -68,7 +85,11 @@ pub fn parse_level(s: &str) -> Result<Level, SpecError> {
         "coarse" => Ok(Level::Coarse),
         "medium" => Ok(Level::Medium),
         "fine" => Ok(Level::Fine),
-        _ => Err(bad("--mesh", s.into(), "coarse, medium or fine")),
+        _ => Err(SpecError::out_of_range(
+            "--mesh",
+            s,
+            "coarse, medium or fine",
+        )),
     }
 }
 
@@ -87,18 +108,22 @@ pub fn validate(r: &FeRequest) -> Result<(), SpecError> {
     // only the first is, and K sets the transient's output increment.
     if r.dynamic {
         if !(1..=MAX_DYNAMIC_POSITIONS).contains(&r.positions) {
-            return Err(bad(
+            return Err(SpecError::out_of_range(
                 "--positions",
                 r.positions.to_string(),
                 &format!("1 to {MAX_DYNAMIC_POSITIONS} with --dynamic"),
             ));
         }
     } else if !(1..=24).contains(&r.positions) {
-        return Err(bad("--positions", r.positions.to_string(), "1 to 24"));
+        return Err(SpecError::out_of_range(
+            "--positions",
+            r.positions.to_string(),
+            "1 to 24",
+        ));
     }
     if let Some(roll) = r.roll_deg {
         if !(roll.is_finite() && roll.abs() <= 360.0) {
-            return Err(bad(
+            return Err(SpecError::out_of_range(
                 "--roll",
                 roll.to_string(),
                 "a pinion roll of -360 to 360 degrees",
@@ -106,24 +131,36 @@ pub fn validate(r: &FeRequest) -> Result<(), SpecError> {
         }
     }
     if !(1..=7).contains(&r.teeth) {
-        return Err(bad("--teeth", r.teeth.to_string(), "1 to 7"));
+        return Err(SpecError::out_of_range(
+            "--teeth",
+            r.teeth.to_string(),
+            "1 to 7",
+        ));
     }
     r.mounting.check_errors()?;
     if let Some(mu) = r.friction {
         if !(0.0..=0.5).contains(&mu) {
-            return Err(bad("--friction", mu.to_string(), "0 to 0.5"));
+            return Err(SpecError::out_of_range(
+                "--friction",
+                mu.to_string(),
+                "0 to 0.5",
+            ));
         }
     }
     if let Some(n) = r.dynamic_increments {
         if !r.dynamic {
-            return Err(bad(
+            return Err(SpecError::out_of_range(
                 "--dynamic-increments",
                 n.to_string(),
                 "only with --dynamic",
             ));
         }
         if !(1..=240).contains(&n) {
-            return Err(bad("--dynamic-increments", n.to_string(), "1 to 240"));
+            return Err(SpecError::out_of_range(
+                "--dynamic-increments",
+                n.to_string(),
+                "1 to 240",
+            ));
         }
     }
     let per_solve = 2 * r.teeth * r.level.elements_per_tooth();
@@ -134,7 +171,7 @@ pub fn validate(r: &FeRequest) -> Result<(), SpecError> {
         let incs = RAMP_INCREMENTS + r.dynamic_increments.unwrap_or(r.positions);
         let work = (incs + 1) * per_solve;
         if work > ELEMENT_BUDGET {
-            return Err(bad(
+            return Err(SpecError::out_of_range(
                 "--dynamic",
                 format!(
                     "({RAMP_INCREMENTS} start + {} increments + 1 static solve) x 2 x {} teeth x {} elements ({} mesh) = {work} elements",
@@ -150,7 +187,7 @@ pub fn validate(r: &FeRequest) -> Result<(), SpecError> {
     }
     let work = r.positions * per_solve;
     if work > ELEMENT_BUDGET {
-        return Err(bad(
+        return Err(SpecError::out_of_range(
             "--positions x --teeth x --mesh",
             format!(
                 "{} positions x 2 x {} teeth x {} elements ({} mesh) = {work} elements",
@@ -192,7 +229,7 @@ pub struct FeStudy {
 impl FeStudy {
     /// Checks the request (exit 2 on a bad one, before any computation),
     /// rates and designs the pair and sets up every position.
-    pub fn new(spec: &PairSpec, trust: Trust, req: &FeRequest) -> Result<Self, Error> {
+    pub fn new(spec: &PairSpec, trust: Trust, req: &FeRequest) -> Result<Self, StudyError> {
         validate(req)?;
         let rating = crate::stress::rate(spec, trust)?;
         let design = design_spec(spec, trust)?;
@@ -290,7 +327,7 @@ impl FeStudy {
         let per_position = first.deck.mesh.elements.len();
         let solves = self.solves();
         if per_position * solves > ELEMENT_BUDGET {
-            return Err(bad(
+            return Err(SpecError::out_of_range(
                 if self.req.dynamic {
                     "--dynamic"
                 } else {

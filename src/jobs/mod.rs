@@ -14,13 +14,14 @@
 pub mod batch;
 pub mod ccx;
 pub mod check;
+pub mod error;
 pub mod explain;
 pub mod fe;
 pub mod generate;
-pub mod input;
 pub mod keys;
 pub mod ltca;
 pub mod meshcheck;
+pub mod sim_folder;
 pub mod simulate;
 pub mod simulate_multibody;
 pub mod stress;
