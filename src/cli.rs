@@ -75,6 +75,10 @@ pub struct SweepArgs {
     /// Run only shard I of N (1-based): points p (0-based) with p % N == I-1.
     #[arg(long, value_name = "I/N")]
     pub shard: Option<crate::batch::Shard>,
+    /// Let paths inside the input (`simulation.mesh_stiffness = "fe:PATH"`)
+    /// lead outside its folder (absolute, `..`, or a symbolic link out).
+    #[arg(long)]
+    pub allow_outside_paths: bool,
 }
 
 /// Subcommands of `sweep`.
@@ -222,6 +226,10 @@ pub struct BatchArgs {
     /// whose `stated.*` values contradict its primary parameters.
     #[arg(long, value_enum, value_name = "WHAT")]
     pub trust: Option<TrustArg>,
+    /// Let paths inside the input (`simulation.mesh_stiffness = "fe:PATH"`)
+    /// lead outside its folder (absolute, `..`, or a symbolic link out).
+    #[arg(long)]
+    pub allow_outside_paths: bool,
 }
 
 /// Subcommands of `batch`.
@@ -444,6 +452,10 @@ pub struct SimulateArgs {
     /// Use the stated values instead of refusing a contradicting table.
     #[arg(long, value_enum, value_name = "WHAT")]
     pub trust: Option<TrustArg>,
+    /// Let paths inside the input (`simulation.mesh_stiffness = "fe:PATH"`)
+    /// lead outside its folder (absolute, `..`, or a symbolic link out).
+    #[arg(long)]
+    pub allow_outside_paths: bool,
 }
 
 /// Arguments of `keys`.
@@ -510,6 +522,7 @@ pub fn run(cli: Cli) -> Result<String, Error> {
     match cli.command {
         Command::Generate(a) => {
             let spec = load(&a.file)?;
+            crate::export::folder::check_name_fits(&a.out, &spec.name)?;
             let req = jobs::generate::GenerateRequest {
                 stl_tolerance: a.stl_tolerance,
                 ascii: a.ascii,
@@ -536,10 +549,14 @@ pub fn run(cli: Cli) -> Result<String, Error> {
                 out: a.out,
                 jobs: a.jobs.map(|n| n as usize),
                 shard: a.shard,
+                paths: paths(a.allow_outside_paths),
             }),
         },
         Command::Stress(a) => {
             let spec = read_spec(&a.file)?;
+            if let Some(out) = &a.out {
+                crate::export::folder::check_name_fits(out, &spec.name)?;
+            }
             jobs::stress::stress_job(&spec, trust(a.trust), a.json, a.out.as_deref())
         }
         Command::Simulate(a) => {
@@ -551,11 +568,13 @@ pub fn run(cli: Cli) -> Result<String, Error> {
                 sweep: a.sweep,
                 mounting: a.mounting.mounting(0.0),
                 trust: trust(a.trust),
+                paths: paths(a.allow_outside_paths),
             };
             jobs::simulate::simulate_job(&a.file, &req, &a.out)
         }
         Command::Ltca(a) => {
             let spec = read_spec(&a.file)?;
+            crate::export::folder::check_name_fits(&a.out, &spec.name)?;
             let (nx, ny) = jobs::ltca::parse_grid(&a.grid)?;
             let req = jobs::ltca::LtcaRequest {
                 opts: crate::ltca::Options {
@@ -570,6 +589,7 @@ pub fn run(cli: Cli) -> Result<String, Error> {
         }
         Command::Fe(a) => {
             let spec = read_spec(&a.file)?;
+            crate::export::folder::check_name_fits(&a.out, &spec.name)?;
             let req = jobs::fe::FeRequest {
                 positions: if a.roll.is_some() { 1 } else { a.positions },
                 roll_deg: a.roll,
@@ -598,6 +618,7 @@ pub fn run(cli: Cli) -> Result<String, Error> {
             }
             let file = a.file.as_ref().expect("clap requires FILE without --step");
             let spec = read_spec(file)?;
+            crate::export::folder::check_name_fits(&a.out, &spec.name)?;
             let req = jobs::check::CheckRequest {
                 step_deg: a.step_deg,
                 range_deg: a.range_deg,
@@ -641,8 +662,18 @@ fn batch(a: BatchArgs) -> Result<String, Error> {
         shard: a.shard,
         outputs: outputs(&a.write),
         trust: trust(a.trust),
+        paths: paths(a.allow_outside_paths),
     };
     jobs::batch::batch_job(&options)
+}
+
+/// Where paths inside an input may lead (`--allow-outside-paths`).
+fn paths(allow_outside: bool) -> jobs::input::Paths {
+    if allow_outside {
+        jobs::input::Paths::Anywhere
+    } else {
+        jobs::input::Paths::Below
+    }
 }
 
 /// The files a `--write` list selects.

@@ -17,10 +17,7 @@ pub fn merge_summaries(inputs: &[PathBuf], out: &Path) -> Result<String, Error> 
     let refuse = |message: String| Error::Batch(BatchError::Merge(message));
     let mut summaries = Vec::with_capacity(inputs.len());
     for path in inputs {
-        let text = std::fs::read_to_string(path).map_err(|source| Error::Io {
-            path: path.clone(),
-            source,
-        })?;
+        let text = crate::jobs::input::read_text(path)?;
         let summary: BatchSummary = serde_json::from_str(&text).map_err(|e| {
             refuse(format!(
                 "{}: not a batch summary (batch-summary*.json): {e}",

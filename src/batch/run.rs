@@ -33,6 +33,8 @@ pub struct BatchOptions {
     pub outputs: Outputs,
     /// Whether rows build from their stated values (`--trust stated`).
     pub trust: Trust,
+    /// Where the rows' `fe:` paths may lead (`--allow-outside-paths`).
+    pub paths: crate::jobs::input::Paths,
 }
 
 /// Runs every row (of the shard) and writes the summary. Returns the text
@@ -52,6 +54,9 @@ pub fn run_batch(options: &BatchOptions) -> Result<String, Error> {
         .filter(|(position, _)| options.shard.is_none_or(|s| s.holds(*position)))
         .map(|(_, row)| row)
         .collect();
+    // The folders made here are removed again if the run ends with
+    // nothing in them (a full disk that failed every row and the summary).
+    let made = crate::export::folder::missing_ancestors(&options.out);
     std::fs::create_dir_all(&options.out).map_err(|source| Error::Io {
         path: options.out.clone(),
         source,
@@ -105,7 +110,9 @@ pub fn run_batch(options: &BatchOptions) -> Result<String, Error> {
     let stem = options
         .shard
         .map_or_else(|| "batch-summary".to_string(), |s| s.summary_stem());
-    let [csv_path, json_path] = summary.write(&options.out, &stem)?;
+    let [csv_path, json_path] = summary.write(&options.out, &stem).inspect_err(|_| {
+        crate::export::folder::remove_made(&made);
+    })?;
     if !failed.is_empty() {
         return Err(BatchError::RowsFailed {
             failed: failed.len(),
@@ -154,7 +161,7 @@ fn run_row(row: &TableRow, options: &BatchOptions) -> SummaryLine {
         Ok(spec) => spec,
         Err(message) => return failed(row, &dir, message.clone()),
     };
-    if let Err(e) = fe_table_resolves(spec, &options.table) {
+    if let Err(e) = fe_table_resolves(spec, &options.table, options.paths) {
         return failed(row, &dir, e.to_string());
     }
     let hash = stamp::input_hash(spec, &options.outputs, options.trust);
@@ -190,11 +197,15 @@ fn run_row(row: &TableRow, options: &BatchOptions) -> SummaryLine {
 /// that row (key, value, path) and every other row is still written. The
 /// batch builds the solids only, which the table does not change; the
 /// row's `report.json` echoes the value as written (relative to the table).
-fn fe_table_resolves(spec: &crate::spec::PairSpec, table: &Path) -> Result<(), Error> {
+fn fe_table_resolves(
+    spec: &crate::spec::PairSpec,
+    table: &Path,
+    paths: crate::jobs::input::Paths,
+) -> Result<(), Error> {
     if let Some(crate::spec::MeshStiffness::Fe { table: None, .. }) =
         &spec.simulation.mesh_stiffness
     {
-        crate::jobs::simulate::read_fe_stiffness(spec.clone(), table)?;
+        crate::jobs::simulate::read_fe_stiffness(spec.clone(), table, paths)?;
     }
     Ok(())
 }

@@ -87,10 +87,15 @@ pub fn stamp_bytes(
     text.into_bytes()
 }
 
+/// Largest stamp read, bytes (a real one is well under 2 kB).
+const STAMP_MAX_BYTES: u64 = 1 << 20;
+
 /// The stamp of `dir`, if it has a readable one.
 pub fn read_stamp(dir: &Path) -> Option<Stamp> {
-    let text = std::fs::read_to_string(dir.join(STAMP_FILE)).ok()?;
-    serde_json::from_str(&text).ok()
+    // Through the bounded reader: a stamp replaced by a FIFO or a device
+    // counts as no stamp rather than blocking the resume.
+    let bytes = crate::jobs::input::read_bounded(&dir.join(STAMP_FILE), STAMP_MAX_BYTES).ok()?;
+    serde_json::from_slice(&bytes).ok()
 }
 
 /// The stored summary line if `dir` was made from input `hash` with these

@@ -5,7 +5,6 @@
 
 use super::Shard;
 use crate::error::Error;
-use crate::export::write_atomic;
 use crate::jobs::generate::PairResult;
 use serde::{Deserialize, Serialize};
 use std::path::Path;
@@ -184,8 +183,21 @@ impl BatchSummary {
     pub fn to_csv(&self) -> Vec<u8> {
         let mut writer = csv::Writer::from_writer(Vec::new());
         for line in &self.rows {
+            // The text cells neutralised (a row name like `=cmd|...`); the
+            // JSON keeps them as given.
+            let text = |s: &Option<String>| {
+                s.as_deref()
+                    .map(|t| crate::export::table::neutralise(t).into_owned())
+            };
+            let safe = SummaryLine {
+                name: crate::export::table::neutralise(&line.name).into_owned(),
+                folder: text(&line.folder),
+                warnings: text(&line.warnings),
+                error: text(&line.error),
+                ..line.clone()
+            };
             writer
-                .serialize(line)
+                .serialize(&safe)
                 .expect("summary lines serialise to CSV");
         }
         let bytes = writer.into_inner().expect("writing to memory cannot fail");
@@ -211,15 +223,14 @@ impl BatchSummary {
     pub fn write(&self, dir: &Path, stem: &str) -> Result<[std::path::PathBuf; 2], Error> {
         let csv_path = dir.join(format!("{stem}.csv"));
         let json_path = dir.join(format!("{stem}.json"));
-        for (path, bytes) in [
-            (&csv_path, self.to_csv()),
-            (&json_path, self.to_json().into_bytes()),
-        ] {
-            write_atomic(path, &bytes).map_err(|source| Error::Io {
-                path: path.clone(),
-                source,
-            })?;
-        }
+        // Both or neither: a failure (a full disk) removes the one written.
+        crate::export::folder::write_files(
+            dir,
+            &[
+                (format!("{stem}.csv"), self.to_csv()),
+                (format!("{stem}.json"), self.to_json().into_bytes()),
+            ],
+        )?;
         Ok([csv_path, json_path])
     }
 }

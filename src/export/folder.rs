@@ -15,6 +15,14 @@
 //! SIGKILL cannot clean up, so every run first removes the staging entries
 //! (`.X.new<PID>`, `.X.old<PID>`, `.X.tmp<PID>`) of processes that no
 //! longer run (no `/proc/PID`) from the folder it writes into.
+//!
+//! One writer at a time: a run holds an advisory lock (`flock`) on the
+//! file `.NAME.lock` beside `NAME/` while it swaps its files in, so two
+//! runs into the same `--out` and name cannot interleave their renames
+//! (a report of one pair beside the STL of another). The second run waits,
+//! saying so on stderr. Names starting with `.` are refused as pair names
+//! (`spec::is_valid_name`), so no staging, lock or marker entry can be
+//! taken for a job's folder.
 
 use crate::error::Error;
 use std::path::{Path, PathBuf};
@@ -49,12 +57,20 @@ pub fn write_folder_owning(
 ) -> Result<Vec<PathBuf>, Error> {
     let parent = dir.parent().unwrap_or_else(|| Path::new("."));
     let leaf = dir.file_name().and_then(|n| n.to_str()).unwrap_or("out");
+    check_name_fits(parent, leaf)?;
     let made = missing_ancestors(parent);
     if let Err(e) = std::fs::create_dir_all(parent) {
         remove_empty(&made);
         return Err(io_at(dir)(e));
     }
     remove_stale_staging(parent);
+    let lock = match FolderLock::take(dir) {
+        Ok(lock) => lock,
+        Err(e) => {
+            remove_empty(&made);
+            return Err(io_at(dir)(e));
+        }
+    };
     let pid = std::process::id();
     let fresh = parent.join(format!(".{leaf}.new{pid}"));
     let _ = std::fs::remove_dir_all(&fresh);
@@ -65,6 +81,7 @@ pub fn write_folder_owning(
     });
     // Gone on success (renamed or emptied) and removed on failure.
     let _ = std::fs::remove_dir_all(&fresh);
+    drop(lock);
     if let Err(e) = staged {
         // Nor any folder this run made for it (OUT/NAME/ of OUT/NAME/check/).
         remove_empty(&made);
@@ -73,8 +90,42 @@ pub fn write_folder_owning(
     Ok(files.iter().map(|(n, _)| dir.join(n)).collect())
 }
 
+/// Writes `files` into the folder `dir` (made if missing), each file
+/// atomically, for the jobs that add single files to a shared folder
+/// (`stress.json` in `NAME/`, `explain --drawing`, batch's summary). On a
+/// failure the files written by this call and the folders it made are
+/// removed, so a full disk leaves nothing; the error names the file.
+pub fn write_files(dir: &Path, files: &[(String, Vec<u8>)]) -> Result<Vec<PathBuf>, Error> {
+    let made = missing_ancestors(dir);
+    let mut written = Vec::new();
+    let result = std::fs::create_dir_all(dir)
+        .map_err(io_at(dir))
+        .and_then(|()| {
+            for (name, bytes) in files {
+                let path = dir.join(name);
+                super::write_atomic(&path, bytes).map_err(io_at(&path))?;
+                written.push(path);
+            }
+            Ok(())
+        });
+    if let Err(e) = result {
+        for path in &written {
+            let _ = std::fs::remove_file(path);
+        }
+        remove_empty(&made);
+        return Err(e);
+    }
+    Ok(written)
+}
+
+/// Removes the folders in `made` (deepest first, from
+/// [`missing_ancestors`]) that are empty: what a failed run made.
+pub fn remove_made(made: &[PathBuf]) {
+    remove_empty(made)
+}
+
 /// `dir` and its ancestors that do not exist yet, deepest first.
-fn missing_ancestors(dir: &Path) -> Vec<PathBuf> {
+pub fn missing_ancestors(dir: &Path) -> Vec<PathBuf> {
     dir.ancestors()
         .take_while(|a| !a.as_os_str().is_empty() && !a.exists())
         .map(Path::to_path_buf)
@@ -155,6 +206,86 @@ pub fn remove_owned(dir: &Path, owned: &[&str]) -> std::io::Result<()> {
     Ok(())
 }
 
+/// The advisory lock on one output folder (see the module documentation):
+/// an exclusive `flock` on `.NAME.lock` beside `NAME/`, the file removed
+/// when the lock is dropped.
+struct FolderLock {
+    file: std::fs::File,
+    path: PathBuf,
+}
+
+impl FolderLock {
+    /// Takes the lock on `dir`, waiting (with a note on stderr) while
+    /// another run holds it.
+    fn take(dir: &Path) -> std::io::Result<FolderLock> {
+        let path = lock_path(dir);
+        let mut told = false;
+        loop {
+            let file = std::fs::OpenOptions::new()
+                .create(true)
+                .truncate(false)
+                .write(true)
+                .open(&path)?;
+            match file.try_lock() {
+                Ok(()) => {}
+                Err(std::fs::TryLockError::WouldBlock) => {
+                    if !told {
+                        eprintln!(
+                            "waiting for another bevelforge run writing {} (lock {})",
+                            dir.display(),
+                            path.display()
+                        );
+                        told = true;
+                    }
+                    file.lock()?;
+                }
+                Err(std::fs::TryLockError::Error(e)) => return Err(e),
+            }
+            // The run before may have removed the file it held: only a
+            // lock on the file now at `path` counts, else take it anew.
+            if same_file(&file, &path) {
+                return Ok(FolderLock { file, path });
+            }
+        }
+    }
+}
+
+impl Drop for FolderLock {
+    fn drop(&mut self) {
+        // Removed while still held, so no run can lock the old file after
+        // this one let go of it and think it holds the folder.
+        let _ = std::fs::remove_file(&self.path);
+        let _ = self.file.unlock();
+    }
+}
+
+/// `.NAME.lock` beside the folder `dir`.
+fn lock_path(dir: &Path) -> PathBuf {
+    let parent = dir.parent().unwrap_or_else(|| Path::new("."));
+    let leaf = dir.file_name().and_then(|n| n.to_str()).unwrap_or("out");
+    parent.join(format!(".{leaf}.lock"))
+}
+
+/// Whether the open `file` is the one at `path` now.
+fn same_file(file: &std::fs::File, path: &Path) -> bool {
+    use std::os::unix::fs::MetadataExt;
+    match (file.metadata(), std::fs::symlink_metadata(path)) {
+        (Ok(a), Ok(b)) => a.dev() == b.dev() && a.ino() == b.ino(),
+        _ => false,
+    }
+}
+
+/// Removes `path`, a `.NAME.lock` a killed run left, if no run holds it.
+fn remove_unheld_lock(path: &Path) -> bool {
+    let Ok(file) = std::fs::OpenOptions::new().write(true).open(path) else {
+        return false;
+    };
+    if file.try_lock().is_err() || !same_file(&file, path) {
+        return false;
+    }
+    std::fs::remove_file(path).is_ok()
+}
+
 /// The PID a staging name `.X.new<PID>`, `.X.old<PID>` or `.X.tmp<PID>`
 /// carries, if `name` is one.
 fn staging_pid(name: &str) -> Option<u32> {
@@ -185,6 +316,15 @@ pub fn remove_stale_staging(dir: &Path) -> Vec<PathBuf> {
     let mut removed = vec![];
     for entry in entries.flatten() {
         let name = entry.file_name();
+        let is_lock = name
+            .to_str()
+            .is_some_and(|n| n.starts_with('.') && n.len() > 6 && n.ends_with(".lock"));
+        if is_lock && entry.file_type().is_ok_and(|t| t.is_file()) {
+            if remove_unheld_lock(&entry.path()) {
+                removed.push(entry.path());
+            }
+            continue;
+        }
         let Some(pid) = name.to_str().and_then(staging_pid) else {
             continue;
         };
@@ -201,6 +341,39 @@ pub fn remove_stale_staging(dir: &Path) -> Vec<PathBuf> {
         }
     }
     removed
+}
+
+/// Checks before any computation that a job's folder `name` fits the file
+/// system `out` is on: `name` plus the bytes its staging folder
+/// `.NAME.new<PID>` adds ([`crate::spec::NAME_SUFFIX_BYTES`]) within that
+/// file system's NAME_MAX in bytes (`statvfs`, at the nearest existing
+/// ancestor of `out`). Refused naming the key `name`.
+pub fn check_name_fits(out: &Path, name: &str) -> Result<(), Error> {
+    let mut existing = out;
+    while !existing.exists() {
+        match existing.parent() {
+            Some(p) if !p.as_os_str().is_empty() => existing = p,
+            _ => {
+                existing = Path::new(".");
+                break;
+            }
+        }
+    }
+    let name_max = nix::sys::statvfs::statvfs(existing).map_or(255, |s| s.name_max() as usize);
+    let suffix = crate::spec::NAME_SUFFIX_BYTES;
+    if name.len() + suffix <= name_max {
+        return Ok(());
+    }
+    Err(crate::spec::SpecError::OutOfRange {
+        key: "name".into(),
+        value: format!("\"{}\" ({} bytes)", crate::spec::clip(name), name.len()),
+        allowed: format!(
+            "at most {} bytes here: the file system of {} takes names of {name_max} bytes, less the {suffix} bytes the staging folder .NAME.new<PID> adds",
+            name_max.saturating_sub(suffix),
+            crate::spec::clip(&existing.display().to_string())
+        ),
+    }
+    .into())
 }
 
 /// Checks before any computation that `out`, given as the option `option`,

@@ -46,18 +46,6 @@ pub fn write_drawings(
 ) -> Result<Vec<PathBuf>, Error> {
     let [p, g] = crate::model::pair_models(design, spec)?;
     let files = drawing_files(design, [&p, &g], &spec.name);
-    std::fs::create_dir_all(dir).map_err(|source| Error::Io {
-        path: dir.to_path_buf(),
-        source,
-    })?;
-    let mut written = Vec::new();
-    for (file, bytes) in files {
-        let path = dir.join(file);
-        crate::export::write_atomic(&path, &bytes).map_err(|source| Error::Io {
-            path: path.clone(),
-            source,
-        })?;
-        written.push(path);
-    }
-    Ok(written)
+    // A failure (a full disk) removes what this call wrote and made.
+    crate::export::folder::write_files(dir, &files)
 }

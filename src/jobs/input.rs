@@ -35,30 +35,144 @@ pub fn read_text(path: &Path) -> Result<String, Error> {
     })
 }
 
-/// Reads an input file's bytes: a folder or a file above
-/// [`MAX_INPUT_BYTES`] is refused, naming the file.
-pub fn read_input_bytes(path: &Path) -> Result<Vec<u8>, Error> {
+/// What kind of thing `meta` describes, for a refusal ("a FIFO").
+fn kind_of(meta: &std::fs::Metadata) -> &'static str {
+    use std::os::unix::fs::FileTypeExt;
+    let t = meta.file_type();
+    if t.is_dir() {
+        "a folder"
+    } else if t.is_fifo() {
+        "a FIFO (named pipe)"
+    } else if t.is_socket() {
+        "a socket"
+    } else if t.is_char_device() {
+        "a character device"
+    } else if t.is_block_device() {
+        "a block device"
+    } else {
+        "not a regular file"
+    }
+}
+
+/// Reads an input file's bytes, the one reader every input goes through
+/// (parameter files, tables, summaries, `fe:` tables, STEP files): what
+/// is not a regular file (a folder, a device such as `/dev/zero`, a FIFO,
+/// a socket) is refused before it is read, and so is a file above `limit`
+/// bytes, naming the file.
+///
+/// The kind is checked twice: on the path (`stat`) before opening, and on
+/// the opened handle (`fstat`), since the path may be swapped between the
+/// two. The open is non-blocking, so a FIFO swapped in cannot block it, and
+/// the read stops after `limit + 1` bytes whatever the size said.
+pub fn read_bounded(path: &Path, limit: u64) -> Result<Vec<u8>, Error> {
+    use std::io::Read;
+    use std::os::unix::fs::OpenOptionsExt;
     let io = |source| Error::Io {
         path: path.to_path_buf(),
         source,
     };
+    let refuse = |reason: String| Error::InputFile {
+        path: path.to_path_buf(),
+        reason,
+    };
+    let not_regular = |meta: &std::fs::Metadata| {
+        refuse(if meta.is_dir() {
+            "is a folder; give a file".into()
+        } else {
+            format!("is {}; give a regular file", kind_of(meta))
+        })
+    };
+    let too_big = |len: u64| {
+        refuse(format!(
+            "is {len} bytes; parameter files and tables are at most {limit} bytes"
+        ))
+    };
     let meta = std::fs::metadata(path).map_err(io)?;
-    if meta.is_dir() {
-        return Err(Error::InputFile {
-            path: path.to_path_buf(),
-            reason: "is a folder; give a file".into(),
-        });
+    if !meta.is_file() {
+        return Err(not_regular(&meta));
     }
-    if meta.len() > MAX_INPUT_BYTES {
-        return Err(Error::InputFile {
-            path: path.to_path_buf(),
-            reason: format!(
-                "is {} bytes; parameter files and tables are at most {MAX_INPUT_BYTES} bytes",
-                meta.len()
-            ),
-        });
+    if meta.len() > limit {
+        return Err(too_big(meta.len()));
     }
-    std::fs::read(path).map_err(io)
+    let file = std::fs::OpenOptions::new()
+        .read(true)
+        .custom_flags(nix::fcntl::OFlag::O_NONBLOCK.bits())
+        .open(path)
+        .map_err(io)?;
+    let meta = file.metadata().map_err(io)?;
+    if !meta.is_file() {
+        return Err(not_regular(&meta));
+    }
+    let mut bytes = Vec::with_capacity(meta.len().min(limit) as usize);
+    file.take(limit + 1).read_to_end(&mut bytes).map_err(io)?;
+    if bytes.len() as u64 > limit {
+        return Err(refuse(format!(
+            "grew past {limit} bytes while it was read; parameter files and tables are at most {limit} bytes"
+        )));
+    }
+    Ok(bytes)
+}
+
+/// Reads an input file's bytes through [`read_bounded`] with the limit
+/// [`MAX_INPUT_BYTES`].
+pub fn read_input_bytes(path: &Path) -> Result<Vec<u8>, Error> {
+    read_bounded(path, MAX_INPUT_BYTES)
+}
+
+/// Where a path written inside a parameter file or table may lead.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Paths {
+    /// Into the file's own folder or below it (the default).
+    #[default]
+    Below,
+    /// Anywhere (`--allow-outside-paths`).
+    Anywhere,
+}
+
+/// Checks that `path`, written inside a file whose folder is `base`, stays
+/// in `base` or below it: not absolute, no `..` that climbs out, and, once
+/// symbolic links are followed, still below `base`. Returns why not; never
+/// echoes what the file holds. A path that does not exist passes (the
+/// read names it).
+pub fn confine(base: &Path, path: &Path, paths: Paths) -> Result<(), String> {
+    use std::path::Component;
+    if paths == Paths::Anywhere {
+        return Ok(());
+    }
+    if path.is_absolute() {
+        return Err("an absolute path; give one relative to the file's folder".into());
+    }
+    let mut depth = 0usize;
+    for c in path.components() {
+        match c {
+            Component::ParentDir if depth == 0 => {
+                return Err("the path climbs out of the file's folder (`..`)".into())
+            }
+            Component::ParentDir => depth -= 1,
+            Component::Normal(_) => depth += 1,
+            _ => {}
+        }
+    }
+    let folder = if base.as_os_str().is_empty() {
+        Path::new(".")
+    } else {
+        base
+    };
+    if let (Ok(real), Ok(root)) = (folder.join(path).canonicalize(), folder.canonicalize()) {
+        if !real.starts_with(&root) {
+            return Err("a symbolic link on the path leads out of the file's folder".into());
+        }
+    }
+    Ok(())
+}
+
+/// Why reading an input failed, without the path (the caller names it).
+pub fn reason(e: &Error) -> String {
+    match e {
+        Error::InputFile { reason, .. } => reason.clone(),
+        Error::Io { source, .. } => crate::error::io_reason(source),
+        other => other.to_string(),
+    }
 }
 
 /// Refuses a file without `[section]` for a subcommand that needs it (the

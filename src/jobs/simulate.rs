@@ -80,20 +80,37 @@ fn bar(len: u64, what: &str) -> Option<ProgressBar> {
 /// Reads the FE stiffness table `simulation.mesh_stiffness = "fe:PATH"`
 /// names (PATH relative to the folder of `input`, the parameter file) into
 /// `spec`; any other value passes unchanged. A missing or unreadable file,
-/// bad columns, or a stiffness that is not finite and positive is an error
-/// naming the key, the value and the path looked at (exit code 2), before
-/// any computation.
-pub fn read_fe_stiffness(mut spec: PairSpec, input: &Path) -> Result<PairSpec, Error> {
+/// bad columns, or a stiffness out of range is an error naming the key, the
+/// value and the path looked at (exit code 2), before any computation.
+///
+/// PATH must stay in the parameter file's folder or below it, symbolic
+/// links followed, unless `paths` is [`Paths::Anywhere`]
+/// (`--allow-outside-paths`): a parameter file or table from elsewhere
+/// could otherwise make the run read any file of the machine.
+pub fn read_fe_stiffness(
+    mut spec: PairSpec,
+    input: &Path,
+    paths: super::input::Paths,
+) -> Result<PairSpec, Error> {
     if let Some(crate::spec::MeshStiffness::Fe { path, table }) =
         &mut spec.simulation.mesh_stiffness
     {
-        let file = input.parent().unwrap_or(Path::new("")).join(&*path);
-        let shown = format!("\"fe:{path}\" ({})", file.display());
-        let text = super::input::read_text(&file).map_err(|e| SpecError::OutOfRange {
+        let base = input.parent().unwrap_or(Path::new(""));
+        let file = base.join(&*path);
+        let shown = format!(
+            "\"fe:{}\" ({})",
+            crate::spec::clip(path),
+            crate::spec::clip(&file.display().to_string())
+        );
+        let refuse = |why: String| {
+            SpecError::OutOfRange {
             key: "simulation.mesh_stiffness".into(),
-            value: format!("{shown}: {e}"),
-            allowed: "the path of a readable FE mesh_stiffness.csv (from `bevelforge fe`), relative to the parameter file".into(),
-        })?;
+            value: format!("{shown}: {why}"),
+            allowed: "the path of a readable FE mesh_stiffness.csv (from `bevelforge fe`), relative to the parameter file and inside its folder (--allow-outside-paths lifts the folder rule)".into(),
+        }
+        };
+        super::input::confine(base, Path::new(&*path), paths).map_err(refuse)?;
+        let text = super::input::read_text(&file).map_err(|e| refuse(super::input::reason(&e)))?;
         *table = Some(crate::spec::parse_fe_stiffness(&shown, &text)?);
     }
     Ok(spec)
@@ -119,6 +136,8 @@ pub struct SimulateRequest {
     pub mounting: crate::kinematics::Mounting,
     /// Which values the geometry is built from.
     pub trust: Trust,
+    /// Where the `fe:` path may lead (`--allow-outside-paths`).
+    pub paths: super::input::Paths,
 }
 
 /// `bevelforge simulate FILE`: refuses options the chosen model cannot
@@ -126,7 +145,7 @@ pub struct SimulateRequest {
 pub fn simulate_job(file: &Path, req: &SimulateRequest, out: &Path) -> Result<String, Error> {
     let spec = super::input::read_spec(file)?;
     super::input::require_section(file, "simulation", "simulate")?;
-    let spec = read_fe_stiffness(spec, file)?;
+    let spec = read_fe_stiffness(spec, file, req.paths)?;
     match req.model {
         DynamicModel::Lumped => {
             if !req.mounting.active().is_empty() {

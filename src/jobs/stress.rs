@@ -202,10 +202,11 @@ pub fn stress_job(
     let mut msg = if json { text.clone() } else { table(&r) };
     if let Some(dir) = out {
         let path: PathBuf = dir.join(&spec.name).join("stress.json");
-        crate::export::write_atomic(&path, text.as_bytes()).map_err(|source| Error::Io {
-            path: path.clone(),
-            source,
-        })?;
+        // A failure (a full disk) leaves no folder this run made.
+        crate::export::folder::write_files(
+            &dir.join(&spec.name),
+            &[("stress.json".to_string(), text.clone().into_bytes())],
+        )?;
         if !json {
             msg.push_str(&format!("wrote {}\n", path.display()));
         }

@@ -277,7 +277,7 @@ fn apply(draft: &mut Draft, key: &Key, raw: &Raw) -> Result<(), SpecError> {
             if !keys::is_valid_name(text) {
                 return Err(SpecError::OutOfRange {
                     key: name.into(),
-                    value: format!("\"{text}\""),
+                    value: format!("\"{}\"", super::error::clip(text)),
                     allowed: NAME_RULE.into(),
                 });
             }

@@ -114,18 +114,30 @@ pub enum SpecError {
     },
 }
 
-/// Longest user text echoed whole in a message, characters.
-const ECHO_CHARS: usize = 80;
+/// Longest user text echoed whole in a message, characters; a longer one
+/// is cut to this many and its length.
+pub const ECHO_CHARS: usize = 60;
 
-/// `text` as a message echoes it: whole up to [`ECHO_CHARS`] characters,
-/// else its start and its length (a 1 MB key is not printed back).
+/// `text` as a message echoes it, the one function every echo goes
+/// through: whole up to [`ECHO_CHARS`] characters, else its first
+/// [`ECHO_CHARS`] characters and its length (a 10 MB name is not printed
+/// back).
 pub fn clip(text: &str) -> String {
-    let n = text.chars().count();
-    if n <= ECHO_CHARS {
-        return text.to_string();
+    let mut chars = text.char_indices();
+    match chars.nth(ECHO_CHARS) {
+        None => text.to_string(),
+        Some((end, _)) => {
+            let n = ECHO_CHARS + 1 + chars.count();
+            format!("{}... ({n} characters)", &text[..end])
+        }
     }
-    let head: String = text.chars().take(ECHO_CHARS - 20).collect();
-    format!("{head}... ({n} characters)")
+}
+
+/// A number as a message echoes it: its shortest form that reads back to
+/// the same `f64` (Rust's `{:?}`, `1e300` rather than 301 digits), cut by
+/// [`clip`] like any text.
+pub fn clip_number(x: f64) -> String {
+    clip(&format!("{x:?}"))
 }
 
 fn did_you_mean(suggestion: &Option<String>) -> String {

@@ -225,15 +225,28 @@ impl Range {
 }
 
 /// What `name` allows, as the user reads it.
-pub(crate) const NAME_RULE: &str = "1 to 255 of A-Z a-z 0-9 _ . - (not only dots)";
+pub(crate) const NAME_RULE: &str =
+    "1 to 240 of A-Z a-z 0-9 _ . - not starting with . (the output folder's name)";
+
+/// Longest `name`, bytes: the file system's NAME_MAX of 255 (ext4, xfs,
+/// btrfs, tmpfs) less the 15 bytes the staging folder `.NAME.new<PID>`
+/// adds (a dot, `.new` and a PID of up to 10 digits), the longest suffix a
+/// job puts on it (`export::folder`).
+pub const MAX_NAME_BYTES: usize = 240;
+
+/// The bytes a job adds to `name` for its staging folder (see
+/// [`MAX_NAME_BYTES`]).
+pub const NAME_SUFFIX_BYTES: usize = 255 - MAX_NAME_BYTES;
 
 pub(crate) fn is_valid_name(name: &str) -> bool {
-    // Only dots would be `.` or `..` or similar: the output would land outside its folder.
-    (1..=255).contains(&name.len())
+    // A leading dot is a hidden entry, and the mark of the staging and lock
+    // entries (`.NAME.new<PID>`, `.NAME.lock`) that clean-up removes: a pair
+    // so named would be taken for one. It also rules out `.` and `..`.
+    (1..=MAX_NAME_BYTES).contains(&name.len())
         && name
             .chars()
             .all(|c| c.is_ascii_alphanumeric() || matches!(c, '_' | '.' | '-'))
-        && !name.chars().all(|c| c == '.')
+        && !name.starts_with('.')
 }
 
 /// Longest name "did you mean" looks at, bytes (the longest key is about 45).
@@ -697,7 +710,17 @@ mod tests {
         for good in ["seed001_17x35", "bevel_pair", "a.b-c", "x"] {
             assert!(is_valid_name(good), "{good}");
         }
-        for bad in ["", ".", "..", "a b", "a/b", "ä", &"x".repeat(256)] {
+        for bad in [
+            "",
+            ".",
+            "..",
+            "a b",
+            "a/b",
+            "ä",
+            &"x".repeat(241),
+            ".x.new123",
+            ".hidden",
+        ] {
             assert!(!is_valid_name(bad), "{bad}");
         }
     }

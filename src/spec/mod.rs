@@ -48,7 +48,7 @@ mod types;
 mod tests;
 
 pub use docs::{known_keys, markdown_table, KeyDoc};
-pub use error::SpecError;
+pub use error::{clip, clip_number, SpecError, ECHO_CHARS};
 pub use simulation::{
     parse_fe_stiffness, BearingsKind, ContactLawKind, DriveKind, FeStiffnessTable, IntegratorKind,
     LoadKind, MeshStiffness, SimulationSpec, FE_STIFFNESS_COLUMNS,
@@ -70,6 +70,7 @@ pub fn parse_flat(row: &[(String, String)]) -> Result<PairSpec, SpecError> {
 }
 
 pub(crate) use keys::is_valid_name;
+pub use keys::{MAX_NAME_BYTES, NAME_SUFFIX_BYTES};
 pub use toml_input::{TomlList, TomlListItem};
 
 /// Reads a TOML file holding a list of parameter sets, one `[[list_key]]`

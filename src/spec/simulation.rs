@@ -256,11 +256,21 @@ pub const FE_STIFFNESS_COLUMNS: [&str; 2] = ["pinion_roll_deg", "mesh_stiffness_
 /// Most rows an FE stiffness table may have (`bevelforge fe` writes at most 24).
 pub const FE_STIFFNESS_MAX_ROWS: usize = 10_000;
 
+/// The stiffness an FE table may give, N/um. ISO 6336-1:2019 (9.2) puts a
+/// steel tooth pair's single stiffness c' near 14 N/(mm um) of face width;
+/// 0.01 to 1e6 N/um spans plastic gears of 0.05 mm module and 1 mm face
+/// up to steel ones of 70 m face with room to spare. Outside it a table is
+/// a units slip or garbage: 1e308 overflowed the mesh force to NaN at t = 0,
+/// 1e-300 ran to a 0.0 Hz torsional mode.
+pub const FE_STIFFNESS_RANGE_N_PER_UM: (f64, f64) = (0.01, 1e6);
+
 /// Reads the text of an FE `mesh_stiffness.csv` (`pinion_roll_deg,
 /// mesh_stiffness_n_per_um[,...]`). Errors name `simulation.mesh_stiffness`,
 /// the value as written (`shown`: `"fe:PATH"` and where it was looked for)
 /// and what is allowed: the header, at least one row, numbers, finite rolls
-/// and finite positive stiffness, distinct rolls.
+/// and a stiffness within [`FE_STIFFNESS_RANGE_N_PER_UM`], distinct rolls.
+/// A refusal never echoes the file's text (the path may name any readable
+/// file): it gives the line and column at fault and what was expected.
 pub fn parse_fe_stiffness(shown: &str, text: &str) -> Result<FeStiffnessTable, SpecError> {
     let refuse = |why: String| {
         SpecError::OutOfRange {
@@ -286,8 +296,8 @@ pub fn parse_fe_stiffness(shown: &str, text: &str) -> Result<FeStiffnessTable, S
         .collect();
     if names.len() < 2 || names[..2] != FE_STIFFNESS_COLUMNS {
         return Err(refuse(format!(
-            "the header is \"{}\"",
-            crate::spec::error::clip(header)
+            "line 1 is not the header {}",
+            FE_STIFFNESS_COLUMNS.join(",")
         )));
     }
     let mut rows: Vec<(f64, f64)> = Vec::new();
@@ -300,21 +310,26 @@ pub fn parse_fe_stiffness(shown: &str, text: &str) -> Result<FeStiffnessTable, S
             let cell = cells.get(c).copied().unwrap_or("");
             cell.parse::<f64>().map_err(|_| {
                 refuse(format!(
-                    "line {}: {} is \"{}\", not a number",
+                    "line {}: {} is not a number",
                     i + 1,
                     FE_STIFFNESS_COLUMNS[c],
-                    crate::spec::error::clip(cell)
                 ))
             })
         };
         let (roll, k) = (number(0)?, number(1)?);
         if !roll.is_finite() {
-            return Err(refuse(format!("line {}: pinion_roll_deg is {roll}", i + 1)));
-        }
-        if !(k.is_finite() && k > 0.0) {
             return Err(refuse(format!(
-                "line {}: mesh_stiffness_n_per_um is {k} (must be finite and above 0)",
-                i + 1
+                "line {}: pinion_roll_deg is {}",
+                i + 1,
+                crate::spec::error::clip_number(roll)
+            )));
+        }
+        let (k_min, k_max) = FE_STIFFNESS_RANGE_N_PER_UM;
+        if !(k_min..=k_max).contains(&k) {
+            return Err(refuse(format!(
+                "line {}: mesh_stiffness_n_per_um is {} (must be {k_min} to {k_max} N/um)",
+                i + 1,
+                crate::spec::error::clip_number(k)
             )));
         }
         rows.push((roll, k));
@@ -324,7 +339,10 @@ pub fn parse_fe_stiffness(shown: &str, text: &str) -> Result<FeStiffnessTable, S
     }
     rows.sort_by(|a, b| a.0.total_cmp(&b.0));
     if let Some(w) = rows.windows(2).find(|w| w[0].0 == w[1].0) {
-        return Err(refuse(format!("pinion_roll_deg {} appears twice", w[0].0)));
+        return Err(refuse(format!(
+            "pinion_roll_deg {} appears twice",
+            crate::spec::error::clip_number(w[0].0)
+        )));
     }
     Ok(FeStiffnessTable {
         roll_rad: rows.iter().map(|r| r.0.to_radians()).collect(),

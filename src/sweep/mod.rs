@@ -39,6 +39,8 @@ pub struct SweepOptions {
     pub jobs: Option<usize>,
     /// Run only this shard's points.
     pub shard: Option<Shard>,
+    /// Where the base file's `fe:` path may lead (`--allow-outside-paths`).
+    pub paths: crate::jobs::input::Paths,
 }
 
 fn io(path: &Path) -> impl FnOnce(std::io::Error) -> Error + '_ {
@@ -76,7 +78,7 @@ pub fn run_sweep(o: &SweepOptions) -> Result<String, Error> {
         }
         .into());
     }
-    let fe = fe_table(&base_spec, &config, &o.file)?;
+    let fe = fe_table(&base_spec, &config, &o.file, o.paths)?;
     let total = config.point_count();
     let chosen: Vec<usize> = (0..total)
         .filter(|p| o.shard.is_none_or(|s| s.holds(*p)))
@@ -216,6 +218,7 @@ fn fe_table(
     base: &crate::spec::PairSpec,
     config: &config::SweepConfig,
     file: &Path,
+    paths: crate::jobs::input::Paths,
 ) -> Result<Option<crate::spec::FeStiffnessTable>, Error> {
     let Some(crate::spec::MeshStiffness::Fe { path, .. }) = &base.simulation.mesh_stiffness else {
         return Ok(None);
@@ -239,7 +242,7 @@ fn fe_table(
         }
         .into());
     }
-    let spec = crate::jobs::simulate::read_fe_stiffness(base.clone(), file)?;
+    let spec = crate::jobs::simulate::read_fe_stiffness(base.clone(), file, paths)?;
     Ok(match spec.simulation.mesh_stiffness {
         Some(crate::spec::MeshStiffness::Fe { table, .. }) => table,
         _ => None,
@@ -322,7 +325,7 @@ pub fn merge(inputs: &[PathBuf], out: Option<&Path>) -> Result<String, Error> {
     let refuse = |m: String| Error::Batch(BatchError::Merge(m));
     let mut all: Vec<(PathBuf, SweepSummary)> = vec![];
     for path in inputs {
-        let text = std::fs::read_to_string(path).map_err(io(path))?;
+        let text = crate::jobs::input::read_text(path)?;
         let s: SweepSummary = serde_json::from_str(&text).map_err(|e| {
             refuse(format!(
                 "{}: not a sweep summary (summary.shard-I-of-N.json): {e}",

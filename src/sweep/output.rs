@@ -133,7 +133,11 @@ impl SweepSummary {
                     .map_or(String::new(), |v| v.to_string())
             }));
             row.push(p.error.clone().unwrap_or_default());
-            let _ = w.write_record(&row);
+            // Text cells (the error) neutralised against spreadsheet formulas.
+            let _ = w.write_record(
+                row.iter()
+                    .map(|c| crate::export::table::neutralise(c).into_owned()),
+            );
         }
         String::from_utf8(w.into_inner().unwrap_or_default()).unwrap_or_default()
     }
