@@ -10,6 +10,26 @@ use crate::jobs::input::read_spec;
 use clap::{Parser, Subcommand, ValueEnum};
 use std::path::PathBuf;
 
+/// Parses the command line; on a usage error prints clap's message with
+/// the value at fault cut by [`crate::spec::clip`] (a 3000-character
+/// `--write` is not echoed whole) and exits with clap's code (2).
+pub fn parse_args() -> Cli {
+    use clap::error::{ContextKind, ContextValue};
+    match Cli::try_parse() {
+        Ok(cli) => cli,
+        Err(e) => {
+            if let Some(ContextValue::String(value)) = e.get(ContextKind::InvalidValue) {
+                let cut = crate::spec::clip(value);
+                if cut.len() < value.len() {
+                    eprint!("{}", e.render().to_string().replace(value.as_str(), &cut));
+                    std::process::exit(e.exit_code());
+                }
+            }
+            e.exit()
+        }
+    }
+}
+
 /// Exact straight bevel gear pairs: STEP, STL and reports from a parameter file.
 #[derive(Debug, Parser)]
 #[command(name = "bevelforge", version, about)]
@@ -589,6 +609,7 @@ pub fn run(cli: Cli) -> Result<String, Error> {
         }
         Command::Fe(a) => {
             let spec = read_spec(&a.file)?;
+            jobs::input::require_section(&a.file, "load", "fe")?;
             crate::export::folder::check_name_fits(&a.out, &spec.name)?;
             let req = jobs::fe::FeRequest {
                 positions: if a.roll.is_some() { 1 } else { a.positions },

@@ -1,7 +1,5 @@
-use clap::Parser;
-
 fn main() {
-    let cli = bevelforge::cli::Cli::parse();
+    let cli = bevelforge::cli::parse_args();
     match bevelforge::cli::run(cli) {
         Ok(msg) => print!("{msg}"),
         Err(e) => {

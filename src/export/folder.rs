@@ -302,7 +302,7 @@ fn staging_pid(name: &str) -> Option<u32> {
 
 /// Whether process `pid` runs (Linux: `/proc/PID` exists). Where `/proc`
 /// is missing every process counts as running, so nothing is removed.
-fn running(pid: u32) -> bool {
+pub fn process_runs(pid: u32) -> bool {
     !Path::new("/proc/self").exists() || Path::new(&format!("/proc/{pid}")).exists()
 }
 
@@ -328,7 +328,7 @@ pub fn remove_stale_staging(dir: &Path) -> Vec<PathBuf> {
         let Some(pid) = name.to_str().and_then(staging_pid) else {
             continue;
         };
-        if pid == std::process::id() || running(pid) {
+        if pid == std::process::id() || process_runs(pid) {
             continue;
         }
         let path = entry.path();

@@ -31,17 +31,27 @@ pub enum FeError {
         /// What the system said.
         why: String,
     },
-    /// ccx ran but failed (exit 1).
-    #[error("CalculiX failed on {job} (exit status {status}): {tail}")]
+    /// ccx ran but failed: a non-zero exit, an *ERROR line or no results
+    /// (exit 2: the deck or the solver's set-up, not a bevelforge bug).
+    #[error("CalculiX failed on the deck {job}.inp ({status}); its last lines of output: {tail}; {kept}")]
     SolverFailed {
-        /// The job name.
+        /// The job name (the deck is `JOB.inp`).
         job: String,
-        /// Its exit status.
+        /// How it failed: the exit status, *ERROR, the missing results.
         status: String,
-        /// The last lines of its output.
+        /// The last lines of its output, " | "-joined.
         tail: String,
+        /// Where the deck was kept (`--keep`), or how to keep it.
+        kept: String,
     },
-    /// The solver's output could not be read (exit 1).
+    /// A SIGINT or SIGTERM arrived while ccx ran: its process group was
+    /// killed and reaped, the scratch folder removed.
+    #[error("interrupted by signal {signal} while CalculiX ran; ccx was stopped and its scratch folder removed")]
+    Interrupted {
+        /// The signal number.
+        signal: i32,
+    },
+    /// The solver's output could not be read (exit 2).
     #[error("CalculiX output {file}: {why}")]
     Read {
         /// Which file.
@@ -52,11 +62,13 @@ pub enum FeError {
 }
 
 impl FeError {
-    /// Process exit code: 2 for a missing solver (set-up), 1 otherwise.
+    /// Process exit code: 2 for a missing or failing solver (its set-up,
+    /// the deck, output it wrote that cannot be read), 128 + the signal
+    /// for an interrupted run (the shell's convention).
     pub fn exit_code(&self) -> i32 {
         match self {
-            FeError::MissingSolver { .. } => 2,
-            _ => 1,
+            FeError::Interrupted { signal } => 128 + signal,
+            _ => 2,
         }
     }
 }

@@ -102,7 +102,7 @@ fn validate(r: &FeRequest) -> Result<(), Error> {
         if !(roll.is_finite() && roll.abs() <= 360.0) {
             return Err(bad(
                 "--roll",
-                roll.to_string(),
+                crate::spec::clip_number(roll),
                 "a pinion roll of -360 to 360 degrees",
             ));
         }
@@ -113,7 +113,7 @@ fn validate(r: &FeRequest) -> Result<(), Error> {
     r.mounting.check_errors()?;
     if let Some(mu) = r.friction {
         if !(0.0..=0.5).contains(&mu) {
-            return Err(bad("--friction", mu.to_string(), "0 to 0.5"));
+            return Err(bad("--friction", crate::spec::clip_number(mu), "0 to 0.5"));
         }
     }
     if let Some(n) = r.dynamic_increments {
@@ -345,7 +345,7 @@ pub fn fe_job(spec: &PairSpec, trust: Trust, req: &FeRequest, out: &Path) -> Res
             .unwrap_or_else(|| pair_model(&design, &models, &settings, phi));
         let inp = model.deck.to_inp();
         let job = format!("pos{:02}", i + 1);
-        let out_ccx = run_ccx(&inp, &job, None).map_err(Error::Fe)?;
+        let out_ccx = run_ccx(&inp, &job, req.keep).map_err(Error::Fe)?;
         let f = frd::parse(&out_ccx.frd).map_err(Error::Fe)?;
         let d = dat::parse(&out_ccx.dat).map_err(Error::Fe)?;
         let totals = dat::contact_totals(&out_ccx.dat);
@@ -390,7 +390,7 @@ pub fn fe_job(spec: &PairSpec, trust: Trust, req: &FeRequest, out: &Path) -> Res
         };
         let deck = crate::fe::dynamic::dynamic_deck(&model0, &ds);
         let inp = deck.to_inp();
-        let out_ccx = run_ccx(&inp, "dynamic", None).map_err(Error::Fe)?;
+        let out_ccx = run_ccx(&inp, "dynamic", req.keep).map_err(Error::Fe)?;
         let f = frd::parse(&out_ccx.frd).map_err(Error::Fe)?;
         let d = dat::parse(&out_ccx.dat).map_err(Error::Fe)?;
         let samples = crate::fe::dynamic::read_dynamic(&model0, &ds, &f, &d, &out_ccx.dat)

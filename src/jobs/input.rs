@@ -187,7 +187,10 @@ pub fn require_section(file: &Path, section: &str, command: &str) -> Result<(), 
         return Ok(());
     }
     Err(crate::spec::SpecError::Missing {
-        key: format!("[{section}] (`{command}` takes its drives, load and duration from it; see templates/seed002_lumped.toml)"),
+        key: match section {
+            "load" => format!("[load] (`{command}` takes its torque and speed from it; see templates/seed000_miter_stress.toml)"),
+            _ => format!("[{section}] (`{command}` takes its drives, load and duration from it; see templates/seed002_lumped.toml)"),
+        },
     }
     .into())
 }

@@ -200,11 +200,23 @@ fn check_together(draft: Draft, given: &dyn Fn(&str) -> bool) -> Result<PairSpec
             ),
         });
     }
-    if pair.backlash >= pair.module {
+    // The keys documented "< pair.module" (`Range::BelowModule`), checked
+    // once the module is known; each refusal names the key as written.
+    let below_module = [
+        ("pair.backlash", pair.backlash),
+        ("pinion.crowning", spec.pinion.crowning),
+        ("pinion.profile_relief", spec.pinion.profile_relief),
+        ("gear.crowning", spec.gear.crowning),
+        ("gear.profile_relief", spec.gear.profile_relief),
+    ];
+    if let Some((key, v)) = below_module.iter().find(|(_, v)| *v >= pair.module) {
         return Err(SpecError::OutOfRange {
-            key: "pair.backlash".into(),
-            value: format!("{} mm", pair.backlash),
-            allowed: format!(">= 0 mm and < pair.module ({} mm)", pair.module),
+            key: (*key).into(),
+            value: format!("{} mm", super::error::clip_number(*v)),
+            allowed: format!(
+                ">= 0 mm and < pair.module ({} mm)",
+                super::error::clip_number(pair.module)
+            ),
         });
     }
     if let (Some(t1), Some(t2)) = (spec.load.torque_pinion, spec.load.torque_gear) {
