@@ -63,6 +63,11 @@ pub enum Error {
 /// What an I/O error means to the user, naming a full disk as such.
 pub fn io_reason(e: &std::io::Error) -> String {
     use std::io::ErrorKind as K;
+    // An error that says its own words (the entry at fault, already
+    // explained) is shown as it is.
+    if e.raw_os_error().is_none() && e.get_ref().is_some() {
+        return e.to_string();
+    }
     let what = match e.kind() {
         K::StorageFull => "the disk is full (no space left on device)",
         K::QuotaExceeded => "the disk quota is exceeded",

@@ -41,6 +41,8 @@ struct Case {
     /// Whether a refusal may still write (a batch writes its summary and
     /// the rows that built).
     partial_ok: bool,
+    /// Whether the input is made a FIFO (named pipe) instead of a file.
+    fifo: bool,
 }
 
 /// A numeric leaf of a template: its dotted path and the key it sets.
@@ -281,6 +283,7 @@ fn mutation_cases() -> Vec<Case> {
                     names: vec![key.clone(), leaf_name],
                     outputs,
                     partial_ok: name.starts_with("batch"),
+                    fifo: false,
                 });
             }
         }
@@ -359,6 +362,7 @@ fn file_cases() -> Vec<Case> {
                 names,
                 outputs: vec![],
                 partial_ok: false,
+                fifo: false,
             });
         }
     }
@@ -393,8 +397,75 @@ fn file_cases() -> Vec<Case> {
             .to_vec(),
             outputs: vec!["batch-summary.csv".into()],
             partial_ok: true,
+            fifo: false,
         });
     }
+    cases.extend(hardening_ii_cases());
+    cases
+}
+
+/// Issue 23's cases: FIFOs and devices as inputs and as `fe:` tables,
+/// table paths leading out of the file's folder, names shaped like staging
+/// entries or past NAME_MAX, formula names in a batch.
+fn hardening_ii_cases() -> Vec<Case> {
+    let mut cases = vec![];
+    let case = |label: String, file: (&str, Vec<u8>), args: &[&str], names: &[&str], fifo: bool| Case {
+        label,
+        file: (file.0.to_string(), file.1),
+        args: args.iter().map(|s| s.to_string()).collect(),
+        names: names.iter().map(|s| s.to_string()).collect(),
+        outputs: vec![],
+        partial_ok: args[0] == "batch" && args.get(1) != Some(&"merge"),
+        fifo,
+    };
+    let commands: Vec<Vec<&str>> = vec![
+        vec!["generate", "FILE", "--out", "OUT"],
+        vec!["explain", "FILE"],
+        vec!["stress", "FILE", "--out", "OUT"],
+        vec!["simulate", "FILE", "--out", "OUT"],
+        vec!["batch", "FILE", "--out", "OUT"],
+        vec!["batch", "merge", "FILE", "--out", "OUT/m.json"],
+        vec!["sweep", "merge", "FILE", "--out", "OUT"],
+        vec!["check", "--step", "FILE", "FILE", "--shaft-angle", "90", "--teeth", "17:35"],
+    ];
+    for args in &commands {
+        cases.push(case(format!("fifo ({})", args.join(" ")), ("input.toml", vec![]), args, &["a FIFO"], true));
+        let dev: Vec<&str> = args.iter().map(|a| if *a == "FILE" { "/dev/zero" } else { a }).collect();
+        cases.push(case(format!("/dev/zero ({})", args.join(" ")), ("unused.toml", vec![]), &dev, &["a character device"], false));
+    }
+    let lumped = std::fs::read_to_string(repo().join("templates/seed002_lumped.toml")).unwrap();
+    for path in ["/dev/zero", "/etc/passwd", "../../../etc/passwd", "fifo.csv", &"d".repeat(5000)] {
+        let text = lumped.replace("[simulation]\n", &format!("[simulation]\nmesh_stiffness = \"fe:{path}\"\n"));
+        cases.push(case(
+            format!("fe:{} (simulate)", &path[..path.len().min(20)]),
+            ("p.toml", text.into_bytes()),
+            &["simulate", "FILE", "--out", "OUT"],
+            &["simulation.mesh_stiffness"],
+            false,
+        ));
+    }
+    let seed = std::fs::read_to_string(repo().join("templates/seed001_17x35.toml")).unwrap();
+    for name in [".x.new123", ".hidden", &"n".repeat(241), &"n".repeat(10_000)] {
+        let text = seed.replace("name = \"seed001_17x35\"", &format!("name = \"{name}\""));
+        cases.push(case(
+            format!("name {} (generate)", &name[..name.len().min(12)]),
+            ("p.toml", text.into_bytes()),
+            &["generate", "FILE", "--out", "OUT"],
+            &["name ="],
+            false,
+        ));
+    }
+    let mut table = String::from("name,pair.teeth_pinion,pair.teeth_gear,pair.module,pair.face_width\n");
+    for n in ["=cmd|' /C calc'!A0", "@SUM(1+1)", "+1+1", ".x.new1"] {
+        table.push_str(&format!("\"{n}\",17,35,3,10\n"));
+    }
+    cases.push(case(
+        "formula and staging names (batch)".into(),
+        ("t.csv", table.into_bytes()),
+        &["batch", "FILE", "--out", "OUT", "--write", "report"],
+        &["name"],
+        false,
+    ));
     cases
 }
 
@@ -422,7 +493,17 @@ fn sample(mut cases: Vec<Case>, n: usize) -> Vec<Case> {
 /// What went wrong with a case, if anything.
 fn run_case(i: usize, c: &Case) -> (Option<String>, Duration, Option<i32>) {
     let dir = common::scratch("corpus-tests", &format!("{i:05}"));
-    std::fs::write(dir.join(&c.file.0), &c.file.1).unwrap();
+    if c.fifo {
+        let made = std::process::Command::new("mkfifo")
+            .arg(dir.join(&c.file.0))
+            .status()
+            .is_ok_and(|s| s.success());
+        assert!(made, "mkfifo");
+    } else {
+        std::fs::write(dir.join(&c.file.0), &c.file.1).unwrap();
+    }
+    // The fe: table cases name a FIFO beside the file.
+    let _ = std::process::Command::new("mkfifo").arg(dir.join("fifo.csv")).status();
     let args: Vec<String> = c
         .args
         .iter()
@@ -480,6 +561,14 @@ fn run_case(i: usize, c: &Case) -> (Option<String>, Duration, Option<i32>) {
         }
         Some(Some(code)) => Some(format!("exit {code}: {err}")),
     };
+    // No refusal echoes a file it was pointed at (fe:/etc/passwd).
+    if err.contains("root:x:0:0") {
+        return (
+            Some(format!("echoed a file's content: {err}")),
+            took,
+            status.and_then(|s| s.code()),
+        );
+    }
     if err.contains("panicked") {
         return (
             Some(format!("panic: {err}")),

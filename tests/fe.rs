@@ -269,7 +269,11 @@ fn gleason_pair_torque_balance_and_outputs() {
         format!("{text}\n[simulation]\nload_torque = \"100\"\nduration = 0.005\nmesh_stiffness = \"fe:../out/gleason_20x40/fe/mesh_stiffness.csv\"\n"),
     )
     .unwrap();
-    let out = bevelforge(&["simulate", "sim/s.toml", "--out", "simout"], &dir);
+    // `..` climbs out of sim/, which the option allows (issue 23).
+    let out = bevelforge(
+        &["simulate", "sim/s.toml", "--out", "simout", "--allow-outside-paths"],
+        &dir,
+    );
     let err = String::from_utf8_lossy(&out.stderr);
     assert_eq!(out.status.code(), Some(0), "{err}");
     let lumped: serde_json::Value = serde_json::from_str(

@@ -5,7 +5,9 @@
 //! geometry) and `batch` (a bad row fails alone). Small tables written
 //! here, no ccx solve. Cost: about 3 s in all on the 2-core machine (the
 //! multibody runs are 4 ms of simulated time, the lumped sweep two 5 ms
-//! runs, the batch three report-only rows).
+//! runs, the batch three report-only rows). The files that name `../fe/k.csv`
+//! run with `--allow-outside-paths`, since `..` climbs out of their folder
+//! (issue 23 confines table paths to it by default).
 
 mod common;
 
@@ -79,6 +81,8 @@ fn multibody_reads_the_table_relative_to_the_file() {
             "multibody",
             "--out",
             "out",
+            // `..` climbs out of sim/, which the option allows (issue 23).
+            "--allow-outside-paths",
         ],
         &dir,
     );
@@ -154,7 +158,7 @@ fn sweep_reads_the_table_or_refuses_a_geometry_sweep() {
         ),
     )
     .unwrap();
-    let out = bevelforge(&["sweep", "s/damping.toml", "--out", "out"], &dir);
+    let out = bevelforge(&["sweep", "--allow-outside-paths", "s/damping.toml", "--out", "out"], &dir);
     let err = String::from_utf8_lossy(&out.stderr);
     assert_eq!(out.status.code(), Some(0), "{err}");
     for p in ["0001", "0002"] {
@@ -178,6 +182,7 @@ fn sweep_reads_the_table_or_refuses_a_geometry_sweep() {
         let out = bevelforge(
             &[
                 "sweep",
+                "--allow-outside-paths",
                 &format!("s/{name}.toml"),
                 "--out",
                 &format!("out-{name}"),
@@ -205,12 +210,12 @@ fn sweep_reads_the_table_or_refuses_a_geometry_sweep() {
         ),
     )
     .unwrap();
-    let out = bevelforge(&["sweep", "s/check.toml", "--out", "out-check"], &dir);
+    let out = bevelforge(&["sweep", "--allow-outside-paths", "s/check.toml", "--out", "out-check"], &dir);
     let err = String::from_utf8_lossy(&out.stderr);
     assert_eq!(out.status.code(), Some(0), "{err}");
 
     std::fs::remove_file(dir.join("fe/k.csv")).unwrap();
-    let out = bevelforge(&["sweep", "s/damping.toml", "--out", "out-missing"], &dir);
+    let out = bevelforge(&["sweep", "--allow-outside-paths", "s/damping.toml", "--out", "out-missing"], &dir);
     let err = String::from_utf8_lossy(&out.stderr);
     assert_eq!(out.status.code(), Some(2), "{err}");
     assert!(
@@ -238,7 +243,7 @@ fn a_multibody_sweep_over_the_load_fits_each_point() {
         ),
     )
     .unwrap();
-    let out = bevelforge(&["sweep", "s/load.toml", "--out", "out"], &dir);
+    let out = bevelforge(&["sweep", "--allow-outside-paths", "s/load.toml", "--out", "out"], &dir);
     let err = String::from_utf8_lossy(&out.stderr);
     assert_eq!(out.status.code(), Some(0), "{err}");
     for (p, torque) in [("0001", 11.0), ("0002", 22.0)] {

@@ -827,3 +827,639 @@ fn ltca_grids_past_the_budget_are_refused_before_any_work() {
         QUICK,
     );
 }
+
+// ---------------------------------------------------------------------
+// Issue 23 (Hardening II): bounded reads of any file kind, table paths
+// confined, nothing left running, no mixed folders, cut echoes.
+// ---------------------------------------------------------------------
+
+/// The output of a run with a time limit and a memory limit (`ulimit -v`
+/// through `sh`), so a regression that reads `/dev/zero` or blocks on a
+/// FIFO fails the test instead of hurting the machine; `None` past
+/// `limit` (the run is killed).
+fn bounded_run(dir: &Path, args: &[&str], limit: Duration) -> Option<Output> {
+    let mut child = std::process::Command::new("sh")
+        .arg("-c")
+        .arg("ulimit -v 4000000; exec \"$0\" \"$@\"")
+        .arg(env!("CARGO_BIN_EXE_bevelforge"))
+        .args(args)
+        .current_dir(dir)
+        .stdin(std::process::Stdio::null())
+        .stdout(std::process::Stdio::piped())
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .unwrap();
+    let start = Instant::now();
+    while child.try_wait().unwrap().is_none() {
+        if start.elapsed() > limit {
+            let _ = child.kill();
+            let _ = child.wait();
+            return None;
+        }
+        std::thread::sleep(Duration::from_millis(10));
+    }
+    Some(child.wait_with_output().unwrap())
+}
+
+/// Asserts a bounded run of ARGS exits 2 within 10 s naming every needle,
+/// without a panic; returns stderr.
+fn refused_bounded(dir: &Path, args: &[&str], needles: &[&str]) -> String {
+    let out = bounded_run(dir, args, QUICK).unwrap_or_else(|| panic!("{args:?}: hung past 10 s"));
+    let err = stderr(&out);
+    assert_eq!(out.status.code(), Some(2), "{args:?}: {err}");
+    for n in needles {
+        assert!(err.contains(n), "{args:?}: message lacks {n:?}: {err}");
+    }
+    assert!(!err.contains("panicked"), "{err}");
+    err
+}
+
+fn mkfifo(path: &Path) {
+    let ok = std::process::Command::new("mkfifo")
+        .arg(path)
+        .status()
+        .is_ok_and(|s| s.success());
+    assert!(ok, "mkfifo {}", path.display());
+}
+
+#[test]
+fn devices_and_fifos_are_refused_before_they_are_read() {
+    let dir = scratch("devices");
+    mkfifo(&dir.join("fifo"));
+    std::fs::write(dir.join("p.toml"), template("seed001_17x35.toml")).unwrap();
+    for (input, says) in [("/dev/zero", "a character device"), ("fifo", "a FIFO")] {
+        for args in [
+            vec!["explain", input],
+            vec!["generate", input, "--out", "out"],
+            vec!["stress", input],
+            vec!["simulate", input, "--out", "out"],
+            vec!["batch", input, "--out", "out"],
+            vec!["batch", "merge", input, "--out", "out/m.json"],
+            vec!["sweep", "merge", input, "--out", "out"],
+            vec![
+                "check",
+                "--step",
+                input,
+                input,
+                "--shaft-angle",
+                "90",
+                "--teeth",
+                "17:35",
+                "--out",
+                "out",
+            ],
+        ] {
+            refused_bounded(&dir, &args, &[input, says, "give a regular file"]);
+        }
+    }
+    assert!(files_under(&dir.join("out")).is_empty());
+}
+
+/// Seed 002's lumped run with `simulation.mesh_stiffness = "fe:PATH"`.
+fn lumped_with_table(dir: &Path, file: &str, path: &str) {
+    let text = template("seed002_lumped.toml").replace(
+        "[simulation]\n",
+        &format!("[simulation]\nmesh_stiffness = \"fe:{path}\"\n"),
+    );
+    assert!(text.contains("fe:"));
+    std::fs::write(dir.join(file), text).unwrap();
+}
+
+#[test]
+fn fe_tables_on_fifos_and_devices_are_refused_and_a_batch_still_writes_its_summary() {
+    let dir = scratch("fe-fifo");
+    mkfifo(&dir.join("fifo.csv"));
+    lumped_with_table(&dir, "p.toml", "fifo.csv");
+    refused_bounded(
+        &dir,
+        &["simulate", "p.toml", "--out", "out"],
+        &["simulation.mesh_stiffness", "fe:fifo.csv", "a FIFO"],
+    );
+    lumped_with_table(&dir, "z.toml", "/dev/zero");
+    refused_bounded(
+        &dir,
+        &["simulate", "z.toml", "--out", "out", "--allow-outside-paths"],
+        &["simulation.mesh_stiffness", "a character device"],
+    );
+    // A batch row naming the FIFO fails alone; the good row and the
+    // summary are written.
+    std::fs::write(
+        dir.join("t.csv"),
+        "name,pair.teeth_pinion,pair.teeth_gear,pair.module,pair.face_width,simulation.mesh_stiffness\n\
+         good,17,35,3,10,\n\
+         piped,17,35,3,10,fe:fifo.csv\n",
+    )
+    .unwrap();
+    let out = bounded_run(
+        &dir,
+        &["batch", "t.csv", "--out", "out", "--write", "report", "--jobs", "2"],
+        Duration::from_secs(60),
+    )
+    .expect("the batch ends");
+    assert_eq!(out.status.code(), Some(2), "{}", stderr(&out));
+    let summary = std::fs::read_to_string(dir.join("out/batch-summary.csv")).unwrap();
+    let piped = summary.lines().find(|l| l.contains("piped")).unwrap();
+    assert!(piped.contains("error") && piped.contains("a FIFO"), "{piped}");
+    assert!(dir.join("out/good/report.json").is_file());
+}
+
+#[test]
+fn fe_paths_stay_below_the_parameter_file_and_no_refusal_echoes_a_file() {
+    let dir = scratch("fe-confined");
+    std::fs::create_dir_all(dir.join("job")).unwrap();
+    // A file a table path could point at: its text must never be echoed.
+    let secret = "root:x:0:0:root:/root:/bin/bash\ndaemon:x:1:1::/usr/sbin:/usr/sbin/nologin\n";
+    std::fs::write(dir.join("secret.txt"), secret).unwrap();
+    std::fs::write(dir.join("job/inside.txt"), secret).unwrap();
+    std::os::unix::fs::symlink("../secret.txt", dir.join("job/link.csv")).unwrap();
+    let absolute = dir.join("secret.txt").display().to_string();
+    for (path, says) in [
+        ("../secret.txt", "climbs out"),
+        (absolute.as_str(), "absolute path"),
+        ("link.csv", "symbolic link"),
+    ] {
+        lumped_with_table(&dir.join("job"), "p.toml", path);
+        let err = refused_bounded(
+            &dir,
+            &["simulate", "job/p.toml", "--out", "out"],
+            &["simulation.mesh_stiffness", says, "--allow-outside-paths"],
+        );
+        assert!(!err.contains("root:x"), "{err}");
+        // Allowed outside, the file is read, refused as no table, and
+        // still not echoed.
+        let err = refused_bounded(
+            &dir,
+            &[
+                "simulate",
+                "job/p.toml",
+                "--out",
+                "out",
+                "--allow-outside-paths",
+            ],
+            &["simulation.mesh_stiffness", "line 1 is not the header"],
+        );
+        assert!(!err.contains("root:x"), "{err}");
+    }
+    // Inside the folder, a bad table is refused without its text either.
+    lumped_with_table(&dir.join("job"), "p.toml", "inside.txt");
+    let err = refused_bounded(
+        &dir,
+        &["simulate", "job/p.toml", "--out", "out"],
+        &["line 1 is not the header pinion_roll_deg,mesh_stiffness_n_per_um"],
+    );
+    assert!(!err.contains("root:x"), "{err}");
+    assert!(files_under(&dir.join("out")).is_empty());
+}
+
+#[test]
+fn fe_tables_of_absurd_stiffness_are_refused_naming_the_key() {
+    let dir = scratch("fe-stiffness-range");
+    for (k, shown) in [("1e308", "1e308"), ("1e-300", "1e-300"), ("0", "0.0")] {
+        std::fs::write(
+            dir.join("k.csv"),
+            format!("pinion_roll_deg,mesh_stiffness_n_per_um\n0,{k}\n10,{k}\n"),
+        )
+        .unwrap();
+        lumped_with_table(&dir, "p.toml", "k.csv");
+        refused_bounded(
+            &dir,
+            &["simulate", "p.toml", "--out", "out"],
+            &[
+                "simulation.mesh_stiffness",
+                &format!("mesh_stiffness_n_per_um is {shown}"),
+                "0.01 to 1000000 N/um",
+            ],
+        );
+    }
+}
+
+#[test]
+fn batch_summary_csv_cells_cannot_be_spreadsheet_formulas() {
+    let dir = scratch("csv-injection");
+    let names = ["=cmd|' /C calc'!A0", "@SUM(1+1)", "+1+1", "-2+3"];
+    let mut table = String::from("name,pair.teeth_pinion,pair.teeth_gear,pair.module,pair.face_width\n");
+    for n in names {
+        table.push_str(&format!("\"{n}\",17,35,3,10\n"));
+    }
+    std::fs::write(dir.join("t.csv"), table).unwrap();
+    let out = bevelforge(&["batch", "t.csv", "--out", "out", "--write", "report"], &dir);
+    assert_eq!(out.status.code(), Some(2), "{}", stderr(&out));
+    let mut reader = csv::Reader::from_path(dir.join("out/batch-summary.csv")).unwrap();
+    let header = reader.headers().unwrap().clone();
+    let col = |h: &str| header.iter().position(|x| x == h).unwrap();
+    let mut rows = 0;
+    for record in reader.records() {
+        let record = record.unwrap();
+        rows += 1;
+        for cell in record.iter() {
+            assert!(
+                !cell.starts_with(['=', '+', '-', '@', '\t', '\r']) || cell.parse::<f64>().is_ok(),
+                "formula cell {cell:?}"
+            );
+        }
+        // OWASP's neutralisation: the text behind a single quote.
+        let name = &record[col("name")];
+        assert!(names.contains(&&name[1..]) && name.starts_with('\''), "{name}");
+    }
+    assert_eq!(rows, names.len());
+    // The JSON keeps the names as given.
+    let json: serde_json::Value =
+        serde_json::from_slice(&std::fs::read(dir.join("out/batch-summary.json")).unwrap()).unwrap();
+    let given: Vec<&str> = json["rows"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|r| r["name"].as_str().unwrap())
+        .collect();
+    assert_eq!(given, names);
+}
+
+#[test]
+fn names_shaped_like_staging_or_hidden_entries_are_refused() {
+    let dir = scratch("dot-names");
+    for name in [".x.new123", ".hidden", "..", "."] {
+        let text = set(&template("seed001_17x35.toml"), "name", &format!("\"{name}\""));
+        std::fs::write(dir.join("p.toml"), text).unwrap();
+        refused(
+            &dir,
+            &["generate", "p.toml", "--out", "out"],
+            &["name = \"", "not starting with ."],
+            QUICK,
+        );
+    }
+    // In a batch the row fails, named, and the other rows are written.
+    std::fs::write(
+        dir.join("t.csv"),
+        "name,pair.teeth_pinion,pair.teeth_gear,pair.module,pair.face_width\n\
+         .ok.new12,17,35,3,10\n\
+         ok,17,35,3,10\n",
+    )
+    .unwrap();
+    let out = bevelforge(&["batch", "t.csv", "--out", "out", "--write", "report"], &dir);
+    assert_eq!(out.status.code(), Some(2), "{}", stderr(&out));
+    let summary = std::fs::read_to_string(dir.join("out/batch-summary.csv")).unwrap();
+    let bad = summary.lines().find(|l| l.contains(".ok.new12")).unwrap();
+    assert!(bad.contains("error") && bad.contains("not starting with ."), "{bad}");
+    assert!(dir.join("out/ok/report.json").is_file());
+}
+
+#[test]
+fn names_past_name_max_less_the_staging_suffix_are_refused_before_the_build() {
+    let dir = scratch("name-max");
+    // NAME_MAX 255 (ext4, tmpfs) less `.`, `.new` and a 10-digit PID.
+    for n in [241, 255] {
+        let text = set(&template("seed001_17x35.toml"), "name", &format!("\"{}\"", "n".repeat(n)));
+        std::fs::write(dir.join("p.toml"), text).unwrap();
+        refused(
+            &dir,
+            &["generate", "p.toml", "--out", "out"],
+            &["name = \"nnnn", &format!("({n} characters)"), "1 to 240"],
+            Duration::from_secs(2),
+        );
+    }
+    let text = set(&template("seed001_17x35.toml"), "name", &format!("\"{}\"", "n".repeat(240)));
+    std::fs::write(dir.join("p.toml"), text).unwrap();
+    let out = bevelforge(&["generate", "p.toml", "--out", "out", "--write", "report"], &dir);
+    assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
+    assert!(dir.join("out").join("n".repeat(240)).join("report.json").is_file());
+}
+
+#[test]
+fn echoed_values_are_cut_to_60_characters_and_numbers_to_their_shortest_form() {
+    let dir = scratch("echo-cut");
+    let huge = "x".repeat(10 << 20);
+    let text = set(&template("seed001_17x35.toml"), "name", &format!("\"{huge}\""));
+    std::fs::write(dir.join("p.toml"), text).unwrap();
+    let err = refused(&dir, &["generate", "p.toml", "--out", "out"], &["name", "(10485760 characters)"], QUICK);
+    assert!(err.len() < 1000, "{} bytes", err.len());
+    let long_path = format!("{}.csv", "d".repeat(5000));
+    lumped_with_table(&dir, "l.toml", &long_path);
+    let err = refused(&dir, &["simulate", "l.toml", "--out", "out"], &["simulation.mesh_stiffness", "(5004 characters)"], QUICK);
+    assert!(err.len() < 1000, "{} bytes: {err}", err.len());
+    std::fs::write(dir.join("s.toml"), template("seed000_miter_stress.toml")).unwrap();
+    let err = refused(&dir, &["fe", "s.toml", "--roll", "1e300", "--out", "out"], &["--roll = 1e300"], QUICK);
+    assert!(!err.contains("0000000000"), "{err}");
+    let write = "w".repeat(3000);
+    let out = bevelforge(&["generate", "p.toml", "--write", &write], &dir);
+    let err = stderr(&out);
+    assert_eq!(out.status.code(), Some(2), "{err}");
+    assert!(err.contains("(3000 characters)") && err.len() < 1000, "{} bytes: {err}", err.len());
+}
+
+#[test]
+fn crowning_and_relief_of_a_module_or_more_are_refused_naming_the_key() {
+    let dir = scratch("below-module");
+    let base = template("seed001_17x35.toml");
+    // seed 001's pair.module, mm.
+    let module = 3.0;
+    assert!(base.contains("module = 3.0"));
+    for key in ["crowning", "profile_relief"] {
+        for (section, v) in [("pinion", module), ("gear", 1e9)] {
+            let text = base.replace(&format!("[{section}]\n"), &format!("[{section}]\n{key} = {v}\n"));
+            std::fs::write(dir.join("p.toml"), text).unwrap();
+            for args in [vec!["explain", "p.toml"], vec!["generate", "p.toml", "--out", "out"]] {
+                refused(&dir, &args, &[&format!("{section}.{key} = "), "< pair.module"], QUICK);
+            }
+        }
+    }
+}
+
+/// The Gleason 20:40 template with a `[load]`, the FE tests' pair.
+fn gleason_loaded(dir: &Path) {
+    let text = format!(
+        "{}\n[load]\ntorque_pinion = 50.0\nspeed_pinion = 1000.0\n",
+        template("gleason_20x40.toml")
+    );
+    std::fs::write(dir.join("g.toml"), text).unwrap();
+}
+
+/// A fake `ccx` (a shell script) in `dir`: `-v` answers at once, a solve
+/// runs `body` in the scratch folder (`$2` is the job name), after writing
+/// its PID to `dir/ccx.pid`.
+fn fake_ccx(dir: &Path, body: &str) -> PathBuf {
+    use std::os::unix::fs::PermissionsExt;
+    let path = dir.join("ccx");
+    std::fs::write(
+        &path,
+        format!(
+            "#!/bin/sh\n[ \"$1\" = -v ] && {{ echo 'This is Version 2.20 (fake)'; exit 0; }}\necho $$ > {}/ccx.pid\n{body}\n",
+            dir.display()
+        ),
+    )
+    .unwrap();
+    std::fs::set_permissions(&path, std::fs::Permissions::from_mode(0o755)).unwrap();
+    path
+}
+
+/// `bevelforge fe` on the Gleason pair with the fake solver `ccx` and
+/// TMPDIR `tmp` (the scratch folders), one position, coarse, one tooth.
+fn fe_command(dir: &Path, ccx: &Path, extra: &[&str]) -> std::process::Command {
+    let mut c = std::process::Command::new(env!("CARGO_BIN_EXE_bevelforge"));
+    c.args([
+        "fe", "g.toml", "--out", "out", "--mesh", "coarse", "--teeth", "1", "--positions", "1",
+    ])
+    .args(extra)
+    .env("CCX", ccx)
+    .env("TMPDIR", dir.join("tmp"))
+    .current_dir(dir)
+    .stdin(std::process::Stdio::null());
+    c
+}
+
+fn entries(dir: &Path) -> Vec<String> {
+    let mut v: Vec<String> = std::fs::read_dir(dir)
+        .map(|rd| {
+            rd.flatten()
+                .map(|e| e.file_name().to_string_lossy().into_owned())
+                .collect()
+        })
+        .unwrap_or_default();
+    v.sort();
+    v
+}
+
+fn process_runs(pid: &str) -> bool {
+    // A zombie has been reaped by nobody yet; it counts as gone only once
+    // /proc/PID is gone, and its state is Z before that.
+    std::fs::read_to_string(format!("/proc/{pid}/stat"))
+        .is_ok_and(|s| !s.rsplit(") ").next().unwrap_or("").starts_with('Z'))
+}
+
+#[test]
+fn every_ccx_failure_is_exit_2_naming_the_deck_with_its_last_lines() {
+    let dir = scratch("ccx-fails");
+    gleason_loaded(&dir);
+    std::fs::create_dir_all(dir.join("tmp")).unwrap();
+    for (what, body, says) in [
+        ("exit 0 without results", "echo 'Job finished'\nexit 0", "exited with status 0"),
+        ("exit 1 without results", "echo ' *ERROR in xxx: no convergence'\nexit 1", "exited with status 1"),
+        (
+            "garbage",
+            "head -c 3000 /dev/urandom | tr -dc 'a-z \\n' ; echo; echo LASTGARBAGELINE; exit 0",
+            "LASTGARBAGELINE",
+        ),
+    ] {
+        let ccx = fake_ccx(&dir, body);
+        let out = fe_command(&dir, &ccx, &[]).output().unwrap();
+        let err = stderr(&out);
+        assert_eq!(out.status.code(), Some(2), "{what}: {err}");
+        for n in ["CalculiX failed on the deck pos01.inp", says, "wrote no pos01.frd", "--keep"] {
+            assert!(err.contains(n), "{what}: lacks {n:?}: {err}");
+        }
+        assert!(entries(&dir.join("tmp")).is_empty(), "{what}: {:?}", entries(&dir.join("tmp")));
+        assert!(files_under(&dir.join("out")).is_empty());
+    }
+    // With --keep the failed deck stays, named.
+    let ccx = fake_ccx(&dir, "exit 1");
+    let out = fe_command(&dir, &ccx, &["--keep"]).output().unwrap();
+    let err = stderr(&out);
+    assert_eq!(out.status.code(), Some(2), "{err}");
+    let kept = entries(&dir.join("tmp"));
+    assert_eq!(kept.len(), 1, "{kept:?}");
+    assert!(kept[0].starts_with("bevelforge-fe-kept-") && err.contains(&kept[0]), "{err}");
+    assert!(dir.join("tmp").join(&kept[0]).join("pos01.inp").is_file());
+}
+
+#[test]
+fn sigterm_and_sigint_stop_ccx_and_remove_the_scratch_and_kill_9_leftovers_go_next_run() {
+    let dir = scratch("ccx-signals");
+    gleason_loaded(&dir);
+    std::fs::create_dir_all(dir.join("tmp")).unwrap();
+    let hang = fake_ccx(&dir, "sleep 600 & wait");
+    for signal in ["TERM", "INT", "KILL"] {
+        let _ = std::fs::remove_file(dir.join("ccx.pid"));
+        let mut child = fe_command(&dir, &hang, &[])
+            .stderr(std::process::Stdio::null())
+            .spawn()
+            .unwrap();
+        let start = Instant::now();
+        while !dir.join("ccx.pid").exists() {
+            assert!(start.elapsed() < Duration::from_secs(120), "ccx never started");
+            std::thread::sleep(Duration::from_millis(20));
+        }
+        let ccx_pid = std::fs::read_to_string(dir.join("ccx.pid")).unwrap().trim().to_string();
+        let status = std::process::Command::new("kill")
+            .args([format!("-{signal}"), child.id().to_string()])
+            .status()
+            .unwrap();
+        assert!(status.success());
+        let stop = Instant::now();
+        let status = child.wait().unwrap();
+        assert!(stop.elapsed() < Duration::from_secs(5), "{signal}: took {:?}", stop.elapsed());
+        assert_eq!(status.code(), None, "{signal}: ended by the signal");
+        if signal == "KILL" {
+            // Nothing can clean up after SIGKILL: the scratch stays (and the
+            // fake's group, stopped here by hand) until the next run.
+            let _ = std::process::Command::new("kill").args(["-KILL", &format!("-{ccx_pid}")]).status();
+            assert_eq!(entries(&dir.join("tmp")).len(), 1, "{:?}", entries(&dir.join("tmp")));
+            let quick = fake_ccx(&dir, "exit 1");
+            let out = fe_command(&dir, &quick, &[]).output().unwrap();
+            assert_eq!(out.status.code(), Some(2), "{}", stderr(&out));
+        } else {
+            std::thread::sleep(Duration::from_millis(100));
+            assert!(!process_runs(&ccx_pid), "{signal}: ccx {ccx_pid} still runs");
+        }
+        assert!(entries(&dir.join("tmp")).is_empty(), "{signal}: {:?}", entries(&dir.join("tmp")));
+        assert!(files_under(&dir.join("out")).is_empty());
+    }
+}
+
+/// SHA-256 of every file of `dir`, by name.
+fn digests(dir: &Path) -> Vec<(String, String)> {
+    use sha2::Digest;
+    let mut v: Vec<(String, String)> = files_under(dir)
+        .into_iter()
+        .map(|p| {
+            let h = sha2::Sha256::digest(std::fs::read(&p).unwrap());
+            (
+                p.strip_prefix(dir).unwrap().display().to_string(),
+                format!("{h:x}"),
+            )
+        })
+        .collect();
+    v.sort();
+    v
+}
+
+#[test]
+fn two_writers_of_different_pairs_into_one_name_never_mix_a_folder() {
+    let dir = scratch("one-writer");
+    let a = template("seed001_17x35.toml");
+    let b = a
+        .replace("teeth_pinion = 17", "teeth_pinion = 15")
+        .replace("teeth_gear = 35", "teeth_gear = 33");
+    assert_ne!(a, b);
+    std::fs::write(dir.join("a.toml"), &a).unwrap();
+    std::fs::write(dir.join("b.toml"), &b).unwrap();
+    let write = ["--write", "report,stl"];
+    // Each pair alone: the two sets a folder may hold.
+    let mut alone = vec![];
+    for f in ["a.toml", "b.toml"] {
+        let out = bevelforge(&[&["generate", f, "--out", f][..], &write].concat(), &dir);
+        assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
+        alone.push(digests(&dir.join(f).join("seed001_17x35")));
+    }
+    assert_ne!(alone[0], alone[1]);
+    let bin = env!("CARGO_BIN_EXE_bevelforge");
+    for round in 0..50 {
+        let kids: Vec<_> = ["a.toml", "b.toml"]
+            .iter()
+            .map(|f| {
+                std::process::Command::new(bin)
+                    .args(["generate", f, "--out", "out"])
+                    .args(write)
+                    .current_dir(&dir)
+                    .stdout(std::process::Stdio::null())
+                    .stderr(std::process::Stdio::null())
+                    .spawn()
+                    .unwrap()
+            })
+            .collect();
+        for mut k in kids {
+            assert!(k.wait().unwrap().success(), "round {round}");
+        }
+        let now = digests(&dir.join("out/seed001_17x35"));
+        assert!(now == alone[0] || now == alone[1], "round {round}: a mixed folder {now:?}");
+        assert_eq!(entries(&dir.join("out")), vec!["seed001_17x35".to_string()]);
+    }
+}
+
+/// Fills the file system at `dir` until a write fails (a full disk).
+fn fill(dir: &Path) {
+    use std::io::Write;
+    let mut f = std::fs::File::create(dir.join("filler")).unwrap();
+    let chunk = vec![0u8; 4096];
+    while f.write_all(&chunk).and_then(|()| f.flush()).is_ok() {}
+}
+
+#[test]
+fn a_full_disk_leaves_no_folder_from_stress_explain_drawing_or_batch() {
+    let dir = scratch("full-disk-2");
+    std::fs::write(dir.join("s.toml"), template("seed000_miter_stress.toml")).unwrap();
+    std::fs::write(dir.join("p.toml"), template("seed001_17x35.toml")).unwrap();
+    std::fs::write(
+        dir.join("t.csv"),
+        "name,pair.teeth_pinion,pair.teeth_gear,pair.module,pair.face_width\nr1,17,35,3,10\n",
+    )
+    .unwrap();
+    let Some(_fs) = Tmpfs::mount(&dir.join("full"), "size=256k") else {
+        return;
+    };
+    fill(&dir.join("full"));
+    for (args, made) in [
+        (vec!["stress", "s.toml", "--out", "full/a"], "full/a"),
+        (vec!["explain", "p.toml", "--drawing", "full/b/c"], "full/b"),
+        (vec!["batch", "t.csv", "--out", "full/d", "--write", "report"], "full/d"),
+    ] {
+        let out = bevelforge(&args, &dir);
+        let err = stderr(&out);
+        assert_eq!(out.status.code(), Some(2), "{args:?}: {err}");
+        assert!(err.contains("the disk is full"), "{args:?}: {err}");
+        assert!(!dir.join(made).exists(), "{args:?} left {made}");
+        assert_eq!(entries(&dir.join("full")), vec!["filler".to_string()]);
+    }
+}
+
+#[test]
+fn unclear_messages_of_issue_23_name_the_key_as_written() {
+    let dir = scratch("messages-23");
+    let seed = template("seed001_17x35.toml");
+    let write = |name: &str, text: &str| std::fs::write(dir.join(name), text).unwrap();
+    // An empty entry in output.formats: the value as written.
+    write("f.toml", &format!("{seed}\n[output]\nformats = \"report,\"\n"));
+    refused(
+        &dir,
+        &["generate", "f.toml", "--out", "out"],
+        &["output.formats = \"report,\"", "without empty entries"],
+        QUICK,
+    );
+    // A quoted dotted key is one name, not pair.module given twice.
+    write("q.toml", &format!("\"pair.module\" = 3\n{seed}"));
+    let err = refused(&dir, &["explain", "q.toml"], &["\"pair.module\"", "quoted key"], QUICK);
+    assert!(!err.contains("two columns"), "{err}");
+    // --out on a dangling symbolic link, refused before the build.
+    std::os::unix::fs::symlink("nowhere/at/all", dir.join("dangling")).unwrap();
+    let err = refused(
+        &dir,
+        &["generate", "p.toml", "--out", "dangling"],
+        &["--out dangling", "symbolic link", "does not exist"],
+        Duration::from_secs(2),
+    );
+    assert!(!err.contains("os error"), "{err}");
+    // --out on a virtual file system.
+    write("p.toml", &seed);
+    refused(
+        &dir,
+        &["generate", "p.toml", "--out", "/proc/self"],
+        &["--out /proc/self", "virtual file system"],
+        Duration::from_secs(2),
+    );
+    // NAME/pair.3mf being a folder names it, not NAME/.
+    std::fs::create_dir_all(dir.join("o3/seed001_17x35/pair.3mf/x")).unwrap();
+    let out = bevelforge(&["generate", "p.toml", "--out", "o3", "--write", "3mf,report"], &dir);
+    let err = stderr(&out);
+    assert_eq!(out.status.code(), Some(2), "{err}");
+    assert!(err.contains("seed001_17x35/pair.3mf: a folder is in the way"), "{err}");
+    // fe without [load] says what fe needs, not "the rating (stress, ltca)".
+    write("nl.toml", &template("gleason_20x40.toml"));
+    let err = refused(&dir, &["fe", "nl.toml", "--out", "out"], &["[load]", "`fe` takes its torque"], QUICK);
+    assert!(!err.contains("stress, ltca"), "{err}");
+    // A batch does not read output.formats, so a bad one fails no row.
+    write(
+        "t.csv",
+        "name,pair.teeth_pinion,pair.teeth_gear,pair.module,pair.face_width,output.formats\nr1,17,35,3,10,nonsense\n",
+    );
+    let out = bevelforge(&["batch", "t.csv", "--out", "ob", "--write", "report"], &dir);
+    assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
+    assert!(dir.join("ob/r1/report.json").is_file());
+    // web_thickness alone (the default rim of 2 modules leaves no recess
+    // on seed 001's pinion: the rim's inner radius 8.58 mm is inside the
+    // hub's 12 mm) is named as written, not as pinion.rim_thickness.
+    write("w.toml", &seed.replace("[pinion]\n", "[pinion]\nweb_thickness = 1.0\n"));
+    refused(
+        &dir,
+        &["generate", "w.toml", "--out", "out"],
+        &["pinion.web_thickness (with the default pinion.rim_thickness", "leaves no recess"],
+        QUICK,
+    );
+}

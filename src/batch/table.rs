@@ -150,6 +150,10 @@ fn csv_rows(bytes: &[u8]) -> Result<Vec<RawRow>, String> {
                 Some(_) => {}
                 None => cells.push(("name".into(), automatic)),
             }
+            // The batch's files come from its own --write; a row's
+            // output.formats is not read (README, Exchange files), so a bad
+            // one cannot fail the row.
+            cells.retain(|(key, _)| key != "output.formats");
             spec::parse_flat(&cells).map_err(|e| e.to_string())
         };
         rows.push(RawRow { given_name, input });

@@ -179,7 +179,18 @@ fn replace_owned(
     }
     let (markers, plain): (Vec<_>, Vec<_>) = files.iter().partition(|(n, _)| is_marker(n));
     for (name, _) in plain.into_iter().chain(markers) {
-        std::fs::rename(fresh.join(name), dir.join(name))?;
+        let target = dir.join(name);
+        // Named in the error: a folder where NAME/pair.3mf belongs is
+        // that entry's fault, not NAME/'s.
+        std::fs::rename(fresh.join(name), &target).map_err(|e| {
+            let why = match e.kind() {
+                std::io::ErrorKind::IsADirectory | std::io::ErrorKind::DirectoryNotEmpty => {
+                    "a folder is in the way where this file belongs".to_string()
+                }
+                _ => crate::error::io_reason(&e),
+            };
+            std::io::Error::new(e.kind(), format!("{}: {why}", target.display()))
+        })?;
     }
     for name in owned.iter().filter(|n| !writes(n) && !is_marker(n)) {
         remove_if_present(&dir.join(name))?;
@@ -399,6 +410,16 @@ pub fn check_out_dir(option: &str, out: &Path) -> Result<(), Error> {
                     existing.display()
                 )))
             }
+            // A symbolic link to nothing: a folder cannot be made there
+            // (mkdir says "File exists" after all the work).
+            Err(_) if std::fs::symlink_metadata(existing).is_ok() => {
+                let target = std::fs::read_link(existing).unwrap_or_default();
+                return Err(refuse(format!(
+                    "{} is a symbolic link to {}, which does not exist; remove the link or create its target",
+                    crate::spec::clip(&existing.display().to_string()),
+                    crate::spec::clip(&target.display().to_string())
+                )));
+            }
             Err(_) => match existing.parent() {
                 Some(p) if !p.as_os_str().is_empty() => existing = p,
                 _ => {
@@ -414,6 +435,12 @@ pub fn check_out_dir(option: &str, out: &Path) -> Result<(), Error> {
             let _ = std::fs::remove_file(&probe);
             Ok(())
         }
+        // A folder that exists but takes no new file with "not found"
+        // is a virtual file system (/proc, /sys).
+        Err(e) if e.kind() == std::io::ErrorKind::NotFound => Err(refuse(format!(
+            "{} takes no new files (a virtual file system such as /proc or /sys); give a folder on a disk",
+            existing.display()
+        ))),
         Err(e) => Err(refuse(format!(
             "cannot write into {}: {}",
             existing.display(),

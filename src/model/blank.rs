@@ -294,8 +294,14 @@ impl BlankSection {
             let rim_t = spec.rim_thickness.unwrap_or(2.0 * m);
             let r_in = r_bc.min(r_fc) - rim_t;
             if r_in <= r_hub + 0.5 * m {
+                // Named as the user wrote it: without rim_thickness the
+                // recess is what web_thickness asked for.
+                let key = match spec.rim_thickness {
+                    Some(_) => format!("{name}.rim_thickness"),
+                    None => format!("{name}.web_thickness (with the default {name}.rim_thickness of 2 modules)"),
+                };
                 return Err(err(
-                    format!("{name}.rim_thickness"),
+                    key,
                     rim_t,
                     format!(
                         "leaves no recess: the rim's inner radius {r_in:.4} mm must exceed the hub radius {r_hub:.4} mm by half a module; allowed below {:.4} mm",

@@ -273,6 +273,18 @@ fn apply(draft: &mut Draft, key: &Key, raw: &Raw) -> Result<(), SpecError> {
         Kind::List { names, set, .. } => {
             let text = read_text(name, raw)?;
             let items: Vec<&str> = text.split(',').map(str::trim).collect();
+            if items.iter().any(|i| i.is_empty()) {
+                // "report," has an empty entry: say so with the value as
+                // written, not `""` as if the user had written that.
+                return Err(SpecError::OutOfRange {
+                    key: name.into(),
+                    value: format!("\"{}\"", super::error::clip(text)),
+                    allowed: format!(
+                        "a comma-separated list of {} without empty entries",
+                        names.join(", ")
+                    ),
+                });
+            }
             if let Some(bad) = items.iter().find(|i| !names.contains(i)) {
                 return Err(SpecError::BadEnum {
                     key: name.into(),

@@ -119,6 +119,20 @@ fn parse_table(document: &DeTable<'_>, skip: Option<&str>) -> Result<PairSpec, S
                 };
                 items.push((key.span().start, Err(error)));
             }
+            // A quoted key with a dot ("pair.module" = 3) is one key whose
+            // name holds the dot, not the key `module` of [pair]: named as
+            // written rather than read as pair.module (which then clashed
+            // with [pair]'s own as "given in two columns").
+            _ if name.contains('.') => {
+                let shown = super::error::clip(name);
+                let error = SpecError::Inconsistent {
+                    keys: format!("\"{shown}\""),
+                    message: format!(
+                        "a quoted key is one name with a dot in it, not a key of a section; write {shown} = ... unquoted, or the key under its [section]"
+                    ),
+                };
+                items.push((key.span().start, Err(error)));
+            }
             // Unknown sections land here too, as "a table" under an unknown key.
             other => items.push((key.span().start, Ok((name.to_string(), raw(other))))),
         }
