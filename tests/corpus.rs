@@ -409,15 +409,16 @@ fn file_cases() -> Vec<Case> {
 /// entries or past NAME_MAX, formula names in a batch.
 fn hardening_ii_cases() -> Vec<Case> {
     let mut cases = vec![];
-    let case = |label: String, file: (&str, Vec<u8>), args: &[&str], names: &[&str], fifo: bool| Case {
-        label,
-        file: (file.0.to_string(), file.1),
-        args: args.iter().map(|s| s.to_string()).collect(),
-        names: names.iter().map(|s| s.to_string()).collect(),
-        outputs: vec![],
-        partial_ok: args[0] == "batch" && args.get(1) != Some(&"merge"),
-        fifo,
-    };
+    let case =
+        |label: String, file: (&str, Vec<u8>), args: &[&str], names: &[&str], fifo: bool| Case {
+            label,
+            file: (file.0.to_string(), file.1),
+            args: args.iter().map(|s| s.to_string()).collect(),
+            names: names.iter().map(|s| s.to_string()).collect(),
+            outputs: vec![],
+            partial_ok: args[0] == "batch" && args.get(1) != Some(&"merge"),
+            fifo,
+        };
     let commands: Vec<Vec<&str>> = vec![
         vec!["generate", "FILE", "--out", "OUT"],
         vec!["explain", "FILE"],
@@ -426,16 +427,49 @@ fn hardening_ii_cases() -> Vec<Case> {
         vec!["batch", "FILE", "--out", "OUT"],
         vec!["batch", "merge", "FILE", "--out", "OUT/m.json"],
         vec!["sweep", "merge", "FILE", "--out", "OUT"],
-        vec!["check", "--step", "FILE", "FILE", "--shaft-angle", "90", "--teeth", "17:35"],
+        vec![
+            "check",
+            "--step",
+            "FILE",
+            "FILE",
+            "--shaft-angle",
+            "90",
+            "--teeth",
+            "17:35",
+        ],
     ];
     for args in &commands {
-        cases.push(case(format!("fifo ({})", args.join(" ")), ("input.toml", vec![]), args, &["a FIFO"], true));
-        let dev: Vec<&str> = args.iter().map(|a| if *a == "FILE" { "/dev/zero" } else { a }).collect();
-        cases.push(case(format!("/dev/zero ({})", args.join(" ")), ("unused.toml", vec![]), &dev, &["a character device"], false));
+        cases.push(case(
+            format!("fifo ({})", args.join(" ")),
+            ("input.toml", vec![]),
+            args,
+            &["a FIFO"],
+            true,
+        ));
+        let dev: Vec<&str> = args
+            .iter()
+            .map(|a| if *a == "FILE" { "/dev/zero" } else { a })
+            .collect();
+        cases.push(case(
+            format!("/dev/zero ({})", args.join(" ")),
+            ("unused.toml", vec![]),
+            &dev,
+            &["a character device"],
+            false,
+        ));
     }
     let lumped = std::fs::read_to_string(repo().join("templates/seed002_lumped.toml")).unwrap();
-    for path in ["/dev/zero", "/etc/passwd", "../../../etc/passwd", "fifo.csv", &"d".repeat(5000)] {
-        let text = lumped.replace("[simulation]\n", &format!("[simulation]\nmesh_stiffness = \"fe:{path}\"\n"));
+    for path in [
+        "/dev/zero",
+        "/etc/passwd",
+        "../../../etc/passwd",
+        "fifo.csv",
+        &"d".repeat(5000),
+    ] {
+        let text = lumped.replace(
+            "[simulation]\n",
+            &format!("[simulation]\nmesh_stiffness = \"fe:{path}\"\n"),
+        );
         cases.push(case(
             format!("fe:{} (simulate)", &path[..path.len().min(20)]),
             ("p.toml", text.into_bytes()),
@@ -445,7 +479,12 @@ fn hardening_ii_cases() -> Vec<Case> {
         ));
     }
     let seed = std::fs::read_to_string(repo().join("templates/seed001_17x35.toml")).unwrap();
-    for name in [".x.new123", ".hidden", &"n".repeat(241), &"n".repeat(10_000)] {
+    for name in [
+        ".x.new123",
+        ".hidden",
+        &"n".repeat(241),
+        &"n".repeat(10_000),
+    ] {
         let text = seed.replace("name = \"seed001_17x35\"", &format!("name = \"{name}\""));
         cases.push(case(
             format!("name {} (generate)", &name[..name.len().min(12)]),
@@ -455,7 +494,8 @@ fn hardening_ii_cases() -> Vec<Case> {
             false,
         ));
     }
-    let mut table = String::from("name,pair.teeth_pinion,pair.teeth_gear,pair.module,pair.face_width\n");
+    let mut table =
+        String::from("name,pair.teeth_pinion,pair.teeth_gear,pair.module,pair.face_width\n");
     for n in ["=cmd|' /C calc'!A0", "@SUM(1+1)", "+1+1", ".x.new1"] {
         table.push_str(&format!("\"{n}\",17,35,3,10\n"));
     }
@@ -503,7 +543,9 @@ fn run_case(i: usize, c: &Case) -> (Option<String>, Duration, Option<i32>) {
         std::fs::write(dir.join(&c.file.0), &c.file.1).unwrap();
     }
     // The fe: table cases name a FIFO beside the file.
-    let _ = std::process::Command::new("mkfifo").arg(dir.join("fifo.csv")).status();
+    let _ = std::process::Command::new("mkfifo")
+        .arg(dir.join("fifo.csv"))
+        .status();
     let args: Vec<String> = c
         .args
         .iter()

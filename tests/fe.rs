@@ -271,7 +271,13 @@ fn gleason_pair_torque_balance_and_outputs() {
     .unwrap();
     // `..` climbs out of sim/, which the option allows (issue 23).
     let out = bevelforge(
-        &["simulate", "sim/s.toml", "--out", "simout", "--allow-outside-paths"],
+        &[
+            "simulate",
+            "sim/s.toml",
+            "--out",
+            "simout",
+            "--allow-outside-paths",
+        ],
         &dir,
     );
     let err = String::from_utf8_lossy(&out.stderr);

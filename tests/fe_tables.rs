@@ -158,7 +158,16 @@ fn sweep_reads_the_table_or_refuses_a_geometry_sweep() {
         ),
     )
     .unwrap();
-    let out = bevelforge(&["sweep", "--allow-outside-paths", "s/damping.toml", "--out", "out"], &dir);
+    let out = bevelforge(
+        &[
+            "sweep",
+            "--allow-outside-paths",
+            "s/damping.toml",
+            "--out",
+            "out",
+        ],
+        &dir,
+    );
     let err = String::from_utf8_lossy(&out.stderr);
     assert_eq!(out.status.code(), Some(0), "{err}");
     for p in ["0001", "0002"] {
@@ -210,12 +219,30 @@ fn sweep_reads_the_table_or_refuses_a_geometry_sweep() {
         ),
     )
     .unwrap();
-    let out = bevelforge(&["sweep", "--allow-outside-paths", "s/check.toml", "--out", "out-check"], &dir);
+    let out = bevelforge(
+        &[
+            "sweep",
+            "--allow-outside-paths",
+            "s/check.toml",
+            "--out",
+            "out-check",
+        ],
+        &dir,
+    );
     let err = String::from_utf8_lossy(&out.stderr);
     assert_eq!(out.status.code(), Some(0), "{err}");
 
     std::fs::remove_file(dir.join("fe/k.csv")).unwrap();
-    let out = bevelforge(&["sweep", "--allow-outside-paths", "s/damping.toml", "--out", "out-missing"], &dir);
+    let out = bevelforge(
+        &[
+            "sweep",
+            "--allow-outside-paths",
+            "s/damping.toml",
+            "--out",
+            "out-missing",
+        ],
+        &dir,
+    );
     let err = String::from_utf8_lossy(&out.stderr);
     assert_eq!(out.status.code(), Some(2), "{err}");
     assert!(
@@ -243,7 +270,16 @@ fn a_multibody_sweep_over_the_load_fits_each_point() {
         ),
     )
     .unwrap();
-    let out = bevelforge(&["sweep", "--allow-outside-paths", "s/load.toml", "--out", "out"], &dir);
+    let out = bevelforge(
+        &[
+            "sweep",
+            "--allow-outside-paths",
+            "s/load.toml",
+            "--out",
+            "out",
+        ],
+        &dir,
+    );
     let err = String::from_utf8_lossy(&out.stderr);
     assert_eq!(out.status.code(), Some(0), "{err}");
     for (p, torque) in [("0001", 11.0), ("0002", 22.0)] {

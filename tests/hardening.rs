@@ -938,7 +938,13 @@ fn fe_tables_on_fifos_and_devices_are_refused_and_a_batch_still_writes_its_summa
     lumped_with_table(&dir, "z.toml", "/dev/zero");
     refused_bounded(
         &dir,
-        &["simulate", "z.toml", "--out", "out", "--allow-outside-paths"],
+        &[
+            "simulate",
+            "z.toml",
+            "--out",
+            "out",
+            "--allow-outside-paths",
+        ],
         &["simulation.mesh_stiffness", "a character device"],
     );
     // A batch row naming the FIFO fails alone; the good row and the
@@ -952,14 +958,19 @@ fn fe_tables_on_fifos_and_devices_are_refused_and_a_batch_still_writes_its_summa
     .unwrap();
     let out = bounded_run(
         &dir,
-        &["batch", "t.csv", "--out", "out", "--write", "report", "--jobs", "2"],
+        &[
+            "batch", "t.csv", "--out", "out", "--write", "report", "--jobs", "2",
+        ],
         Duration::from_secs(60),
     )
     .expect("the batch ends");
     assert_eq!(out.status.code(), Some(2), "{}", stderr(&out));
     let summary = std::fs::read_to_string(dir.join("out/batch-summary.csv")).unwrap();
     let piped = summary.lines().find(|l| l.contains("piped")).unwrap();
-    assert!(piped.contains("error") && piped.contains("a FIFO"), "{piped}");
+    assert!(
+        piped.contains("error") && piped.contains("a FIFO"),
+        "{piped}"
+    );
     assert!(dir.join("out/good/report.json").is_file());
 }
 
@@ -1037,12 +1048,16 @@ fn fe_tables_of_absurd_stiffness_are_refused_naming_the_key() {
 fn batch_summary_csv_cells_cannot_be_spreadsheet_formulas() {
     let dir = scratch("csv-injection");
     let names = ["=cmd|' /C calc'!A0", "@SUM(1+1)", "+1+1", "-2+3"];
-    let mut table = String::from("name,pair.teeth_pinion,pair.teeth_gear,pair.module,pair.face_width\n");
+    let mut table =
+        String::from("name,pair.teeth_pinion,pair.teeth_gear,pair.module,pair.face_width\n");
     for n in names {
         table.push_str(&format!("\"{n}\",17,35,3,10\n"));
     }
     std::fs::write(dir.join("t.csv"), table).unwrap();
-    let out = bevelforge(&["batch", "t.csv", "--out", "out", "--write", "report"], &dir);
+    let out = bevelforge(
+        &["batch", "t.csv", "--out", "out", "--write", "report"],
+        &dir,
+    );
     assert_eq!(out.status.code(), Some(2), "{}", stderr(&out));
     let mut reader = csv::Reader::from_path(dir.join("out/batch-summary.csv")).unwrap();
     let header = reader.headers().unwrap().clone();
@@ -1059,12 +1074,16 @@ fn batch_summary_csv_cells_cannot_be_spreadsheet_formulas() {
         }
         // OWASP's neutralisation: the text behind a single quote.
         let name = &record[col("name")];
-        assert!(names.contains(&&name[1..]) && name.starts_with('\''), "{name}");
+        assert!(
+            names.contains(&&name[1..]) && name.starts_with('\''),
+            "{name}"
+        );
     }
     assert_eq!(rows, names.len());
     // The JSON keeps the names as given.
     let json: serde_json::Value =
-        serde_json::from_slice(&std::fs::read(dir.join("out/batch-summary.json")).unwrap()).unwrap();
+        serde_json::from_slice(&std::fs::read(dir.join("out/batch-summary.json")).unwrap())
+            .unwrap();
     let given: Vec<&str> = json["rows"]
         .as_array()
         .unwrap()
@@ -1078,7 +1097,11 @@ fn batch_summary_csv_cells_cannot_be_spreadsheet_formulas() {
 fn names_shaped_like_staging_or_hidden_entries_are_refused() {
     let dir = scratch("dot-names");
     for name in [".x.new123", ".hidden", "..", "."] {
-        let text = set(&template("seed001_17x35.toml"), "name", &format!("\"{name}\""));
+        let text = set(
+            &template("seed001_17x35.toml"),
+            "name",
+            &format!("\"{name}\""),
+        );
         std::fs::write(dir.join("p.toml"), text).unwrap();
         refused(
             &dir,
@@ -1095,11 +1118,17 @@ fn names_shaped_like_staging_or_hidden_entries_are_refused() {
          ok,17,35,3,10\n",
     )
     .unwrap();
-    let out = bevelforge(&["batch", "t.csv", "--out", "out", "--write", "report"], &dir);
+    let out = bevelforge(
+        &["batch", "t.csv", "--out", "out", "--write", "report"],
+        &dir,
+    );
     assert_eq!(out.status.code(), Some(2), "{}", stderr(&out));
     let summary = std::fs::read_to_string(dir.join("out/batch-summary.csv")).unwrap();
     let bad = summary.lines().find(|l| l.contains(".ok.new12")).unwrap();
-    assert!(bad.contains("error") && bad.contains("not starting with ."), "{bad}");
+    assert!(
+        bad.contains("error") && bad.contains("not starting with ."),
+        "{bad}"
+    );
     assert!(dir.join("out/ok/report.json").is_file());
 }
 
@@ -1108,7 +1137,11 @@ fn names_past_name_max_less_the_staging_suffix_are_refused_before_the_build() {
     let dir = scratch("name-max");
     // NAME_MAX 255 (ext4, tmpfs) less `.`, `.new` and a 10-digit PID.
     for n in [241, 255] {
-        let text = set(&template("seed001_17x35.toml"), "name", &format!("\"{}\"", "n".repeat(n)));
+        let text = set(
+            &template("seed001_17x35.toml"),
+            "name",
+            &format!("\"{}\"", "n".repeat(n)),
+        );
         std::fs::write(dir.join("p.toml"), text).unwrap();
         refused(
             &dir,
@@ -1117,33 +1150,67 @@ fn names_past_name_max_less_the_staging_suffix_are_refused_before_the_build() {
             Duration::from_secs(2),
         );
     }
-    let text = set(&template("seed001_17x35.toml"), "name", &format!("\"{}\"", "n".repeat(240)));
+    let text = set(
+        &template("seed001_17x35.toml"),
+        "name",
+        &format!("\"{}\"", "n".repeat(240)),
+    );
     std::fs::write(dir.join("p.toml"), text).unwrap();
-    let out = bevelforge(&["generate", "p.toml", "--out", "out", "--write", "report"], &dir);
+    let out = bevelforge(
+        &["generate", "p.toml", "--out", "out", "--write", "report"],
+        &dir,
+    );
     assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
-    assert!(dir.join("out").join("n".repeat(240)).join("report.json").is_file());
+    assert!(dir
+        .join("out")
+        .join("n".repeat(240))
+        .join("report.json")
+        .is_file());
 }
 
 #[test]
 fn echoed_values_are_cut_to_60_characters_and_numbers_to_their_shortest_form() {
     let dir = scratch("echo-cut");
     let huge = "x".repeat(10 << 20);
-    let text = set(&template("seed001_17x35.toml"), "name", &format!("\"{huge}\""));
+    let text = set(
+        &template("seed001_17x35.toml"),
+        "name",
+        &format!("\"{huge}\""),
+    );
     std::fs::write(dir.join("p.toml"), text).unwrap();
-    let err = refused(&dir, &["generate", "p.toml", "--out", "out"], &["name", "(10485760 characters)"], QUICK);
+    let err = refused(
+        &dir,
+        &["generate", "p.toml", "--out", "out"],
+        &["name", "(10485760 characters)"],
+        QUICK,
+    );
     assert!(err.len() < 1000, "{} bytes", err.len());
     let long_path = format!("{}.csv", "d".repeat(5000));
     lumped_with_table(&dir, "l.toml", &long_path);
-    let err = refused(&dir, &["simulate", "l.toml", "--out", "out"], &["simulation.mesh_stiffness", "(5004 characters)"], QUICK);
+    let err = refused(
+        &dir,
+        &["simulate", "l.toml", "--out", "out"],
+        &["simulation.mesh_stiffness", "(5004 characters)"],
+        QUICK,
+    );
     assert!(err.len() < 1000, "{} bytes: {err}", err.len());
     std::fs::write(dir.join("s.toml"), template("seed000_miter_stress.toml")).unwrap();
-    let err = refused(&dir, &["fe", "s.toml", "--roll", "1e300", "--out", "out"], &["--roll = 1e300"], QUICK);
+    let err = refused(
+        &dir,
+        &["fe", "s.toml", "--roll", "1e300", "--out", "out"],
+        &["--roll = 1e300"],
+        QUICK,
+    );
     assert!(!err.contains("0000000000"), "{err}");
     let write = "w".repeat(3000);
     let out = bevelforge(&["generate", "p.toml", "--write", &write], &dir);
     let err = stderr(&out);
     assert_eq!(out.status.code(), Some(2), "{err}");
-    assert!(err.contains("(3000 characters)") && err.len() < 1000, "{} bytes: {err}", err.len());
+    assert!(
+        err.contains("(3000 characters)") && err.len() < 1000,
+        "{} bytes: {err}",
+        err.len()
+    );
 }
 
 #[test]
@@ -1155,10 +1222,21 @@ fn crowning_and_relief_of_a_module_or_more_are_refused_naming_the_key() {
     assert!(base.contains("module = 3.0"));
     for key in ["crowning", "profile_relief"] {
         for (section, v) in [("pinion", module), ("gear", 1e9)] {
-            let text = base.replace(&format!("[{section}]\n"), &format!("[{section}]\n{key} = {v}\n"));
+            let text = base.replace(
+                &format!("[{section}]\n"),
+                &format!("[{section}]\n{key} = {v}\n"),
+            );
             std::fs::write(dir.join("p.toml"), text).unwrap();
-            for args in [vec!["explain", "p.toml"], vec!["generate", "p.toml", "--out", "out"]] {
-                refused(&dir, &args, &[&format!("{section}.{key} = "), "< pair.module"], QUICK);
+            for args in [
+                vec!["explain", "p.toml"],
+                vec!["generate", "p.toml", "--out", "out"],
+            ] {
+                refused(
+                    &dir,
+                    &args,
+                    &[&format!("{section}.{key} = "), "< pair.module"],
+                    QUICK,
+                );
             }
         }
     }
@@ -1196,7 +1274,16 @@ fn fake_ccx(dir: &Path, body: &str) -> PathBuf {
 fn fe_command(dir: &Path, ccx: &Path, extra: &[&str]) -> std::process::Command {
     let mut c = std::process::Command::new(env!("CARGO_BIN_EXE_bevelforge"));
     c.args([
-        "fe", "g.toml", "--out", "out", "--mesh", "coarse", "--teeth", "1", "--positions", "1",
+        "fe",
+        "g.toml",
+        "--out",
+        "out",
+        "--mesh",
+        "coarse",
+        "--teeth",
+        "1",
+        "--positions",
+        "1",
     ])
     .args(extra)
     .env("CCX", ccx)
@@ -1231,8 +1318,16 @@ fn every_ccx_failure_is_exit_2_naming_the_deck_with_its_last_lines() {
     gleason_loaded(&dir);
     std::fs::create_dir_all(dir.join("tmp")).unwrap();
     for (what, body, says) in [
-        ("exit 0 without results", "echo 'Job finished'\nexit 0", "exited with status 0"),
-        ("exit 1 without results", "echo ' *ERROR in xxx: no convergence'\nexit 1", "exited with status 1"),
+        (
+            "exit 0 without results",
+            "echo 'Job finished'\nexit 0",
+            "exited with status 0",
+        ),
+        (
+            "exit 1 without results",
+            "echo ' *ERROR in xxx: no convergence'\nexit 1",
+            "exited with status 1",
+        ),
         (
             "garbage",
             "head -c 3000 /dev/urandom | tr -dc 'a-z \\n' ; echo; echo LASTGARBAGELINE; exit 0",
@@ -1243,10 +1338,19 @@ fn every_ccx_failure_is_exit_2_naming_the_deck_with_its_last_lines() {
         let out = fe_command(&dir, &ccx, &[]).output().unwrap();
         let err = stderr(&out);
         assert_eq!(out.status.code(), Some(2), "{what}: {err}");
-        for n in ["CalculiX failed on the deck pos01.inp", says, "wrote no pos01.frd", "--keep"] {
+        for n in [
+            "CalculiX failed on the deck pos01.inp",
+            says,
+            "wrote no pos01.frd",
+            "--keep",
+        ] {
             assert!(err.contains(n), "{what}: lacks {n:?}: {err}");
         }
-        assert!(entries(&dir.join("tmp")).is_empty(), "{what}: {:?}", entries(&dir.join("tmp")));
+        assert!(
+            entries(&dir.join("tmp")).is_empty(),
+            "{what}: {:?}",
+            entries(&dir.join("tmp"))
+        );
         assert!(files_under(&dir.join("out")).is_empty());
     }
     // With --keep the failed deck stays, named.
@@ -1256,7 +1360,10 @@ fn every_ccx_failure_is_exit_2_naming_the_deck_with_its_last_lines() {
     assert_eq!(out.status.code(), Some(2), "{err}");
     let kept = entries(&dir.join("tmp"));
     assert_eq!(kept.len(), 1, "{kept:?}");
-    assert!(kept[0].starts_with("bevelforge-fe-kept-") && err.contains(&kept[0]), "{err}");
+    assert!(
+        kept[0].starts_with("bevelforge-fe-kept-") && err.contains(&kept[0]),
+        "{err}"
+    );
     assert!(dir.join("tmp").join(&kept[0]).join("pos01.inp").is_file());
 }
 
@@ -1274,10 +1381,16 @@ fn sigterm_and_sigint_stop_ccx_and_remove_the_scratch_and_kill_9_leftovers_go_ne
             .unwrap();
         let start = Instant::now();
         while !dir.join("ccx.pid").exists() {
-            assert!(start.elapsed() < Duration::from_secs(120), "ccx never started");
+            assert!(
+                start.elapsed() < Duration::from_secs(120),
+                "ccx never started"
+            );
             std::thread::sleep(Duration::from_millis(20));
         }
-        let ccx_pid = std::fs::read_to_string(dir.join("ccx.pid")).unwrap().trim().to_string();
+        let ccx_pid = std::fs::read_to_string(dir.join("ccx.pid"))
+            .unwrap()
+            .trim()
+            .to_string();
         let status = std::process::Command::new("kill")
             .args([format!("-{signal}"), child.id().to_string()])
             .status()
@@ -1285,21 +1398,39 @@ fn sigterm_and_sigint_stop_ccx_and_remove_the_scratch_and_kill_9_leftovers_go_ne
         assert!(status.success());
         let stop = Instant::now();
         let status = child.wait().unwrap();
-        assert!(stop.elapsed() < Duration::from_secs(5), "{signal}: took {:?}", stop.elapsed());
+        assert!(
+            stop.elapsed() < Duration::from_secs(5),
+            "{signal}: took {:?}",
+            stop.elapsed()
+        );
         assert_eq!(status.code(), None, "{signal}: ended by the signal");
         if signal == "KILL" {
             // Nothing can clean up after SIGKILL: the scratch stays (and the
             // fake's group, stopped here by hand) until the next run.
-            let _ = std::process::Command::new("kill").args(["-KILL", &format!("-{ccx_pid}")]).status();
-            assert_eq!(entries(&dir.join("tmp")).len(), 1, "{:?}", entries(&dir.join("tmp")));
+            let _ = std::process::Command::new("kill")
+                .args(["-KILL", &format!("-{ccx_pid}")])
+                .status();
+            assert_eq!(
+                entries(&dir.join("tmp")).len(),
+                1,
+                "{:?}",
+                entries(&dir.join("tmp"))
+            );
             let quick = fake_ccx(&dir, "exit 1");
             let out = fe_command(&dir, &quick, &[]).output().unwrap();
             assert_eq!(out.status.code(), Some(2), "{}", stderr(&out));
         } else {
             std::thread::sleep(Duration::from_millis(100));
-            assert!(!process_runs(&ccx_pid), "{signal}: ccx {ccx_pid} still runs");
+            assert!(
+                !process_runs(&ccx_pid),
+                "{signal}: ccx {ccx_pid} still runs"
+            );
         }
-        assert!(entries(&dir.join("tmp")).is_empty(), "{signal}: {:?}", entries(&dir.join("tmp")));
+        assert!(
+            entries(&dir.join("tmp")).is_empty(),
+            "{signal}: {:?}",
+            entries(&dir.join("tmp"))
+        );
         assert!(files_under(&dir.join("out")).is_empty());
     }
 }
@@ -1359,7 +1490,10 @@ fn two_writers_of_different_pairs_into_one_name_never_mix_a_folder() {
             assert!(k.wait().unwrap().success(), "round {round}");
         }
         let now = digests(&dir.join("out/seed001_17x35"));
-        assert!(now == alone[0] || now == alone[1], "round {round}: a mixed folder {now:?}");
+        assert!(
+            now == alone[0] || now == alone[1],
+            "round {round}: a mixed folder {now:?}"
+        );
         assert_eq!(entries(&dir.join("out")), vec!["seed001_17x35".to_string()]);
     }
 }
@@ -1389,7 +1523,10 @@ fn a_full_disk_leaves_no_folder_from_stress_explain_drawing_or_batch() {
     for (args, made) in [
         (vec!["stress", "s.toml", "--out", "full/a"], "full/a"),
         (vec!["explain", "p.toml", "--drawing", "full/b/c"], "full/b"),
-        (vec!["batch", "t.csv", "--out", "full/d", "--write", "report"], "full/d"),
+        (
+            vec!["batch", "t.csv", "--out", "full/d", "--write", "report"],
+            "full/d",
+        ),
     ] {
         let out = bevelforge(&args, &dir);
         let err = stderr(&out);
@@ -1406,7 +1543,10 @@ fn unclear_messages_of_issue_23_name_the_key_as_written() {
     let seed = template("seed001_17x35.toml");
     let write = |name: &str, text: &str| std::fs::write(dir.join(name), text).unwrap();
     // An empty entry in output.formats: the value as written.
-    write("f.toml", &format!("{seed}\n[output]\nformats = \"report,\"\n"));
+    write(
+        "f.toml",
+        &format!("{seed}\n[output]\nformats = \"report,\"\n"),
+    );
     refused(
         &dir,
         &["generate", "f.toml", "--out", "out"],
@@ -1415,7 +1555,12 @@ fn unclear_messages_of_issue_23_name_the_key_as_written() {
     );
     // A quoted dotted key is one name, not pair.module given twice.
     write("q.toml", &format!("\"pair.module\" = 3\n{seed}"));
-    let err = refused(&dir, &["explain", "q.toml"], &["\"pair.module\"", "quoted key"], QUICK);
+    let err = refused(
+        &dir,
+        &["explain", "q.toml"],
+        &["\"pair.module\"", "quoted key"],
+        QUICK,
+    );
     assert!(!err.contains("two columns"), "{err}");
     // --out on a dangling symbolic link, refused before the build.
     std::os::unix::fs::symlink("nowhere/at/all", dir.join("dangling")).unwrap();
@@ -1436,30 +1581,50 @@ fn unclear_messages_of_issue_23_name_the_key_as_written() {
     );
     // NAME/pair.3mf being a folder names it, not NAME/.
     std::fs::create_dir_all(dir.join("o3/seed001_17x35/pair.3mf/x")).unwrap();
-    let out = bevelforge(&["generate", "p.toml", "--out", "o3", "--write", "3mf,report"], &dir);
+    let out = bevelforge(
+        &["generate", "p.toml", "--out", "o3", "--write", "3mf,report"],
+        &dir,
+    );
     let err = stderr(&out);
     assert_eq!(out.status.code(), Some(2), "{err}");
-    assert!(err.contains("seed001_17x35/pair.3mf: a folder is in the way"), "{err}");
+    assert!(
+        err.contains("seed001_17x35/pair.3mf: a folder is in the way"),
+        "{err}"
+    );
     // fe without [load] says what fe needs, not "the rating (stress, ltca)".
     write("nl.toml", &template("gleason_20x40.toml"));
-    let err = refused(&dir, &["fe", "nl.toml", "--out", "out"], &["[load]", "`fe` takes its torque"], QUICK);
+    let err = refused(
+        &dir,
+        &["fe", "nl.toml", "--out", "out"],
+        &["[load]", "`fe` takes its torque"],
+        QUICK,
+    );
     assert!(!err.contains("stress, ltca"), "{err}");
     // A batch does not read output.formats, so a bad one fails no row.
     write(
         "t.csv",
         "name,pair.teeth_pinion,pair.teeth_gear,pair.module,pair.face_width,output.formats\nr1,17,35,3,10,nonsense\n",
     );
-    let out = bevelforge(&["batch", "t.csv", "--out", "ob", "--write", "report"], &dir);
+    let out = bevelforge(
+        &["batch", "t.csv", "--out", "ob", "--write", "report"],
+        &dir,
+    );
     assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
     assert!(dir.join("ob/r1/report.json").is_file());
     // web_thickness alone (the default rim of 2 modules leaves no recess
     // on seed 001's pinion: the rim's inner radius 8.58 mm is inside the
     // hub's 12 mm) is named as written, not as pinion.rim_thickness.
-    write("w.toml", &seed.replace("[pinion]\n", "[pinion]\nweb_thickness = 1.0\n"));
+    write(
+        "w.toml",
+        &seed.replace("[pinion]\n", "[pinion]\nweb_thickness = 1.0\n"),
+    );
     refused(
         &dir,
         &["generate", "w.toml", "--out", "out"],
-        &["pinion.web_thickness (with the default pinion.rim_thickness", "leaves no recess"],
+        &[
+            "pinion.web_thickness (with the default pinion.rim_thickness",
+            "leaves no recess",
+        ],
         QUICK,
     );
 }

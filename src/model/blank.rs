@@ -298,7 +298,9 @@ impl BlankSection {
                 // recess is what web_thickness asked for.
                 let key = match spec.rim_thickness {
                     Some(_) => format!("{name}.rim_thickness"),
-                    None => format!("{name}.web_thickness (with the default {name}.rim_thickness of 2 modules)"),
+                    None => format!(
+                        "{name}.web_thickness (with the default {name}.rim_thickness of 2 modules)"
+                    ),
                 };
                 return Err(err(
                     key,
