@@ -46,7 +46,7 @@ fn one_position(c: &mut Criterion) {
         });
         if level == Level::Coarse {
             let m = pair_model(&design, &models, &s, 0.0);
-            let out = run_ccx(&m.deck.to_inp(), "bench", None).unwrap();
+            let out = run_ccx(&m.deck.to_inp(), "bench", false).unwrap();
             g.bench_function(format!("{} read results", level.name()), |b| {
                 b.iter(|| {
                     let f = frd::parse(&out.frd).unwrap();
@@ -60,7 +60,7 @@ fn one_position(c: &mut Criterion) {
             let m = pair_model(&design, &models, &s, 0.0);
             let inp = m.deck.to_inp();
             let t0 = std::time::Instant::now();
-            let out = run_ccx(&inp, "bench", None).unwrap();
+            let out = run_ccx(&inp, "bench", false).unwrap();
             let secs = t0.elapsed().as_secs_f64();
             let f = frd::parse(&out.frd).unwrap();
             let d = dat::parse(&out.dat).unwrap();

@@ -23,7 +23,7 @@ fn cylinder_case(materials: [Elastic; 2], job: &str) -> (f64, f64, LineContact, 
         materials,
     };
     let case = cylinder_on_block(&s);
-    let out = run_ccx(&case.deck.to_inp(), job, None).unwrap();
+    let out = run_ccx(&case.deck.to_inp(), job, false).unwrap();
     let f = frd::parse(&out.frd).unwrap();
     let pts = post::contact_pressures(&f, 1, &case.slave_nodes, &case.deck.mesh.nodes);
     // The slab's front face (z = 0): distance from the contact line is -x.
@@ -109,7 +109,7 @@ fn cylinder_on_a_softer_block_takes_both_materials() {
 fn cantilever_root_stress_matches_beam_theory() {
     let (l, h, w, force) = (50.0, 5.0, 2.0, 100.0);
     let case = cantilever(l, h, w, force, [20, 4, 2]);
-    let out = run_ccx(&case.deck.to_inp(), "cantilever", None).unwrap();
+    let out = run_ccx(&case.deck.to_inp(), "cantilever", false).unwrap();
     let f = frd::parse(&out.frd).unwrap();
     let s = f.last("STRESS", 1).unwrap();
     let beam = 6.0 * force * l / (w * h * h);
@@ -711,7 +711,7 @@ fn crowned_gleason_mid_face_pressure_matches_ltca() {
 fn pushed_block_slides_at_mu_times_the_normal_force() {
     let mu = 0.3;
     let case = bevelforge::fe::cases::block_on_base(4.0, 1000.0, &[2e-4, 0.02], mu, 1e6, 2);
-    let out = run_ccx(&case.deck.to_inp(), "friction", None).unwrap();
+    let out = run_ccx(&case.deck.to_inp(), "friction", false).unwrap();
     let d = dat::parse(&out.dat).unwrap();
     let limit = mu * case.normal_force_n;
     let at = |step: usize| {
@@ -761,7 +761,7 @@ fn suddenly_loaded_cantilever_swings_to_twice_static_at_f1() {
         period / 40.0,
         1.7 * period,
     );
-    let out = run_ccx(&case.deck.to_inp(), "cantilever-dyn", None).unwrap();
+    let out = run_ccx(&case.deck.to_inp(), "cantilever-dyn", false).unwrap();
     let d = dat::parse(&out.dat).unwrap();
     let hist: Vec<(f64, f64)> = dat::series(&d, "displacements", "REF")
         .iter()
