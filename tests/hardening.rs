@@ -1628,3 +1628,22 @@ fn unclear_messages_of_issue_23_name_the_key_as_written() {
         QUICK,
     );
 }
+
+#[test]
+fn a_tiny_stiction_velocity_budget_refusal_names_it() {
+    let dir = scratch("stiction");
+    let text = template("seed000_multibody.toml").replace(
+        "friction_dynamic = 0.05\n",
+        "friction_dynamic = 0.05\nstiction_velocity = 1e-9\nfriction_transition_velocity = 1e-8\n",
+    );
+    std::fs::write(dir.join("m.toml"), text).unwrap();
+    refused(
+        &dir,
+        &["simulate", "m.toml", "--model", "multibody", "--out", "out"],
+        &[
+            "simulation.stiction_velocity",
+            "above the budget of 200000 steps",
+        ],
+        QUICK,
+    );
+}

@@ -168,7 +168,14 @@ pub fn run_settings(
         sim,
         super::run::fastest_mode(model),
         &crate::simcore::budget::CostKeys {
-            stiffness: "simulation.contact_stiffness, simulation.contact_damping, simulation.bearing_stiffness_*",
+            // With friction, the damping rate includes the friction law's
+            // slope, mu N / stiction_velocity (`contact_damping_rate`): a
+            // tiny stiction velocity is what makes the mode fast.
+            stiffness: if sim.friction_static > 0.0 || sim.friction_dynamic > 0.0 {
+                "simulation.contact_stiffness, simulation.contact_damping, simulation.stiction_velocity, simulation.bearing_stiffness_*"
+            } else {
+                "simulation.contact_stiffness, simulation.contact_damping, simulation.bearing_stiffness_*"
+            },
         },
     )?;
     crate::simcore::budget::check_min_step(&m, sim)?;
