@@ -1465,10 +1465,14 @@ fn two_writers_of_different_pairs_into_one_name_never_mix_a_folder() {
     let write = ["--write", "report,stl"];
     // Each pair alone: the two sets a folder may hold.
     let mut alone = vec![];
-    for f in ["a.toml", "b.toml"] {
-        let out = bevelforge(&[&["generate", f, "--out", f][..], &write].concat(), &dir);
+    for f in ["a", "b"] {
+        let (file, out_dir) = (format!("{f}.toml"), format!("alone-{f}"));
+        let out = bevelforge(
+            &[&["generate", &file, "--out", &out_dir][..], &write].concat(),
+            &dir,
+        );
         assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
-        alone.push(digests(&dir.join(f).join("seed001_17x35")));
+        alone.push(digests(&dir.join(out_dir).join("seed001_17x35")));
     }
     assert_ne!(alone[0], alone[1]);
     let bin = env!("CARGO_BIN_EXE_bevelforge");
@@ -1545,7 +1549,7 @@ fn unclear_messages_of_issue_23_name_the_key_as_written() {
     // An empty entry in output.formats: the value as written.
     write(
         "f.toml",
-        &format!("{seed}\n[output]\nformats = \"report,\"\n"),
+        &seed.replace("[output]\n", "[output]\nformats = \"report,\"\n"),
     );
     refused(
         &dir,
