@@ -378,7 +378,7 @@ fn tail(log: &str) -> String {
         .filter(|l| !l.is_empty())
         .rev()
         .take(TAIL_LINES)
-        .map(|l| crate::spec::clip(l))
+        .map(crate::spec::clip)
         .collect();
     if lines.is_empty() {
         return "(nothing)".into();
