@@ -1372,25 +1372,28 @@ fn sigterm_and_sigint_stop_ccx_and_remove_the_scratch_and_kill_9_leftovers_go_ne
     let dir = scratch("ccx-signals");
     gleason_loaded(&dir);
     std::fs::create_dir_all(dir.join("tmp")).unwrap();
-    let hang = fake_ccx(&dir, "sleep 600 & wait");
+    let hang = fake_ccx(&dir, "sleep 20 & wait");
     for signal in ["TERM", "INT", "KILL"] {
         let _ = std::fs::remove_file(dir.join("ccx.pid"));
         let mut child = fe_command(&dir, &hang, &[])
             .stderr(std::process::Stdio::null())
             .spawn()
             .unwrap();
+        // The fake's PID once it is written whole (a number and a newline).
         let start = Instant::now();
-        while !dir.join("ccx.pid").exists() {
+        let ccx_pid: u32 = loop {
+            let text = std::fs::read_to_string(dir.join("ccx.pid")).unwrap_or_default();
+            if let Some(pid) = text.strip_suffix('\n').and_then(|t| t.parse().ok()) {
+                break pid;
+            }
             assert!(
                 start.elapsed() < Duration::from_secs(120),
                 "ccx never started"
             );
             std::thread::sleep(Duration::from_millis(20));
-        }
-        let ccx_pid = std::fs::read_to_string(dir.join("ccx.pid"))
-            .unwrap()
-            .trim()
-            .to_string();
+        };
+        assert!(ccx_pid > 1);
+        let ccx_pid = ccx_pid.to_string();
         let status = std::process::Command::new("kill")
             .args([format!("-{signal}"), child.id().to_string()])
             .status()
@@ -1405,11 +1408,9 @@ fn sigterm_and_sigint_stop_ccx_and_remove_the_scratch_and_kill_9_leftovers_go_ne
         );
         assert_eq!(status.code(), None, "{signal}: ended by the signal");
         if signal == "KILL" {
-            // Nothing can clean up after SIGKILL: the scratch stays (and the
-            // fake's group, stopped here by hand) until the next run.
-            let _ = std::process::Command::new("kill")
-                .args(["-KILL", &format!("-{ccx_pid}")])
-                .status();
+            // Nothing can clean up after SIGKILL: the scratch stays until
+            // the next run (the fake's `sleep 20` ends by itself; nothing
+            // here signals a process group).
             assert_eq!(
                 entries(&dir.join("tmp")).len(),
                 1,
