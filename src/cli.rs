@@ -10,6 +10,26 @@ use crate::Error;
 use clap::{Parser, Subcommand, ValueEnum};
 use std::path::PathBuf;
 
+/// Parses the command line; on a usage error prints clap's message with
+/// the value at fault cut by [`crate::spec::clip`] (a 3000-character
+/// `--write` is not echoed whole) and exits with clap's code (2).
+pub fn parse_args() -> Cli {
+    use clap::error::{ContextKind, ContextValue};
+    match Cli::try_parse() {
+        Ok(cli) => cli,
+        Err(e) => {
+            if let Some(ContextValue::String(value)) = e.get(ContextKind::InvalidValue) {
+                let cut = crate::spec::clip(value);
+                if cut.len() < value.len() {
+                    eprint!("{}", e.render().to_string().replace(value.as_str(), &cut));
+                    std::process::exit(e.exit_code());
+                }
+            }
+            e.exit()
+        }
+    }
+}
+
 /// Exact straight bevel gear pairs: STEP, STL and reports from a parameter file.
 #[derive(Debug, Parser)]
 #[command(name = "bevelforge", version, about)]
@@ -76,6 +96,10 @@ pub struct SweepArgs {
     /// `auto`: I and N from a Slurm array or a Kubernetes Indexed Job.
     #[arg(long, value_name = "I/N|auto")]
     pub shard: Option<crate::batch::ShardChoice>,
+    /// Let paths inside the input (`simulation.mesh_stiffness = "fe:PATH"`)
+    /// lead outside its folder (absolute, `..`, or a symbolic link out).
+    #[arg(long)]
+    pub allow_outside_paths: bool,
 }
 
 /// Subcommands of `sweep`.
@@ -226,6 +250,10 @@ pub struct BatchArgs {
     /// whose `stated.*` values contradict its primary parameters.
     #[arg(long, value_enum, value_name = "WHAT")]
     pub trust: Option<TrustArg>,
+    /// Let paths inside the input (`simulation.mesh_stiffness = "fe:PATH"`)
+    /// lead outside its folder (absolute, `..`, or a symbolic link out).
+    #[arg(long)]
+    pub allow_outside_paths: bool,
 }
 
 /// Subcommands of `batch`.
@@ -448,6 +476,10 @@ pub struct SimulateArgs {
     /// Use the stated values instead of refusing a contradicting table.
     #[arg(long, value_enum, value_name = "WHAT")]
     pub trust: Option<TrustArg>,
+    /// Let paths inside the input (`simulation.mesh_stiffness = "fe:PATH"`)
+    /// lead outside its folder (absolute, `..`, or a symbolic link out).
+    #[arg(long)]
+    pub allow_outside_paths: bool,
 }
 
 /// Arguments of `keys`.
@@ -514,6 +546,7 @@ pub fn run(cli: Cli) -> Result<String, Error> {
     match cli.command {
         Command::Generate(a) => {
             let spec = load(&a.file)?;
+            crate::export::folder::check_name_fits(&a.out, &spec.name)?;
             let req = jobs::generate::GenerateRequest {
                 stl_tolerance: a.stl_tolerance,
                 ascii: a.ascii,
@@ -540,10 +573,14 @@ pub fn run(cli: Cli) -> Result<String, Error> {
                 out: a.out,
                 jobs: a.jobs.map(|n| n as usize),
                 shard: shard(a.shard)?,
+                paths: paths(a.allow_outside_paths),
             }),
         },
         Command::Stress(a) => {
             let spec = read_spec(&a.file)?;
+            if let Some(out) = &a.out {
+                crate::export::folder::check_name_fits(out, &spec.name)?;
+            }
             jobs::stress::stress_job(&spec, trust(a.trust), a.json, a.out.as_deref())
         }
         Command::Simulate(a) => {
@@ -555,11 +592,13 @@ pub fn run(cli: Cli) -> Result<String, Error> {
                 sweep: a.sweep,
                 mounting: a.mounting.mounting(0.0),
                 trust: trust(a.trust),
+                paths: paths(a.allow_outside_paths),
             };
             jobs::simulate::simulate_job(&a.file, &req, &a.out)
         }
         Command::Ltca(a) => {
             let spec = read_spec(&a.file)?;
+            crate::export::folder::check_name_fits(&a.out, &spec.name)?;
             let (nx, ny) = jobs::ltca::parse_grid(&a.grid)?;
             let req = jobs::ltca::LtcaRequest {
                 opts: crate::ltca::Options {
@@ -574,6 +613,8 @@ pub fn run(cli: Cli) -> Result<String, Error> {
         }
         Command::Fe(a) => {
             let spec = read_spec(&a.file)?;
+            crate::input::require_section(&a.file, "load", "fe")?;
+            crate::export::folder::check_name_fits(&a.out, &spec.name)?;
             let req = jobs::fe::FeRequest {
                 positions: if a.roll.is_some() { 1 } else { a.positions },
                 roll_deg: a.roll,
@@ -602,6 +643,7 @@ pub fn run(cli: Cli) -> Result<String, Error> {
             }
             let file = a.file.as_ref().expect("clap requires FILE without --step");
             let spec = read_spec(file)?;
+            crate::export::folder::check_name_fits(&a.out, &spec.name)?;
             let req = jobs::check::CheckRequest {
                 step_deg: a.step_deg,
                 range_deg: a.range_deg,
@@ -646,8 +688,18 @@ fn batch(a: BatchArgs) -> Result<String, Error> {
         shard: shard(a.shard)?,
         outputs: outputs(&a.write),
         trust: trust(a.trust),
+        paths: paths(a.allow_outside_paths),
     };
     jobs::batch::batch_job(&options)
+}
+
+/// Where paths inside an input may lead (`--allow-outside-paths`).
+fn paths(allow_outside: bool) -> crate::input::Paths {
+    if allow_outside {
+        crate::input::Paths::Anywhere
+    } else {
+        crate::input::Paths::Below
+    }
 }
 
 /// `--shard`, `auto` read from this process's environment (before any work).

@@ -125,7 +125,7 @@ pub fn validate(r: &FeRequest) -> Result<(), SpecError> {
         if !(roll.is_finite() && roll.abs() <= 360.0) {
             return Err(SpecError::out_of_range(
                 "--roll",
-                roll.to_string(),
+                crate::spec::clip_number(roll),
                 "a pinion roll of -360 to 360 degrees",
             ));
         }
@@ -142,7 +142,7 @@ pub fn validate(r: &FeRequest) -> Result<(), SpecError> {
         if !(0.0..=0.5).contains(&mu) {
             return Err(SpecError::out_of_range(
                 "--friction",
-                mu.to_string(),
+                crate::spec::clip_number(mu),
                 "0 to 0.5",
             ));
         }

@@ -24,7 +24,7 @@ pub use crate::fe::study::{
 
 /// Runs ccx on one deck; with `keep`, its deck and results join `files`.
 fn solve(inp: String, job: &str, keep: bool, files: &mut Files) -> Result<CcxOutput, Error> {
-    let out = run_ccx(&inp, job, None).map_err(Error::Fe)?;
+    let out = run_ccx(&inp, job, keep).map_err(Error::Fe)?;
     if keep {
         files.push((format!("ccx-{job}.inp"), inp.into_bytes()));
         files.push((format!("ccx-{job}.frd"), out.frd.clone().into_bytes()));

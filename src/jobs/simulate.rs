@@ -97,6 +97,8 @@ pub struct SimulateRequest {
     pub mounting: crate::kinematics::Mounting,
     /// Which values the geometry is built from.
     pub trust: Trust,
+    /// Where the `fe:` path may lead (`--allow-outside-paths`).
+    pub paths: crate::input::Paths,
 }
 
 /// `bevelforge simulate FILE`: refuses options the chosen model cannot
@@ -104,7 +106,7 @@ pub struct SimulateRequest {
 pub fn simulate_job(file: &Path, req: &SimulateRequest, out: &Path) -> Result<String, Error> {
     let spec = crate::input::read_spec(file)?;
     crate::input::require_section(file, "simulation", "simulate")?;
-    let spec = crate::input::read_fe_stiffness(spec, file)?;
+    let spec = crate::input::read_fe_stiffness(spec, file, req.paths)?;
     match req.model {
         DynamicModel::Lumped => {
             if !req.mounting.active().is_empty() {

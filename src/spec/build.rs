@@ -125,11 +125,23 @@ fn check_together(draft: Draft, given: &dyn Fn(&str) -> bool) -> Result<PairSpec
             ),
         });
     }
-    if pair.backlash >= pair.module {
+    // The keys documented "< pair.module" (`Range::BelowModule`), checked
+    // once the module is known; each refusal names the key as written.
+    let below_module = [
+        ("pair.backlash", pair.backlash),
+        ("pinion.crowning", spec.pinion.crowning),
+        ("pinion.profile_relief", spec.pinion.profile_relief),
+        ("gear.crowning", spec.gear.crowning),
+        ("gear.profile_relief", spec.gear.profile_relief),
+    ];
+    if let Some((key, v)) = below_module.iter().find(|(_, v)| *v >= pair.module) {
         return Err(SpecError::OutOfRange {
-            key: "pair.backlash".into(),
-            value: format!("{} mm", pair.backlash),
-            allowed: format!(">= 0 mm and < pair.module ({} mm)", pair.module),
+            key: (*key).into(),
+            value: format!("{} mm", super::error::clip_number(*v)),
+            allowed: format!(
+                ">= 0 mm and < pair.module ({} mm)",
+                super::error::clip_number(pair.module)
+            ),
         });
     }
     if let (Some(t1), Some(t2)) = (spec.load.torque_pinion, spec.load.torque_gear) {
@@ -186,6 +198,18 @@ fn apply(draft: &mut Draft, key: &Key, raw: &Raw) -> Result<(), SpecError> {
         Kind::List { names, set, .. } => {
             let text = read_text(name, raw)?;
             let items: Vec<&str> = text.split(',').map(str::trim).collect();
+            if items.iter().any(|i| i.is_empty()) {
+                // "report," has an empty entry: say so with the value as
+                // written, not `""` as if the user had written that.
+                return Err(SpecError::OutOfRange {
+                    key: name.into(),
+                    value: format!("\"{}\"", super::error::clip(text)),
+                    allowed: format!(
+                        "a comma-separated list of {} without empty entries",
+                        names.join(", ")
+                    ),
+                });
+            }
             if let Some(bad) = items.iter().find(|i| !names.contains(i)) {
                 return Err(SpecError::BadEnum {
                     key: name.into(),
@@ -202,7 +226,7 @@ fn apply(draft: &mut Draft, key: &Key, raw: &Raw) -> Result<(), SpecError> {
             if !keys::is_valid_name(text) {
                 return Err(SpecError::OutOfRange {
                     key: name.into(),
-                    value: format!("\"{text}\""),
+                    value: format!("\"{}\"", super::error::clip(text)),
                     allowed: NAME_RULE.into(),
                 });
             }
