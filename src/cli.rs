@@ -163,6 +163,15 @@ pub struct FeArgs {
     /// one mesh cycle).
     #[arg(long, value_name = "N")]
     pub dynamic_increments: Option<usize>,
+    /// Elements up each fillet: the mesh level's count times N, 1 to 4,
+    /// independent of the contact band (root stress convergence).
+    #[arg(long, value_name = "N", default_value_t = 1)]
+    pub fillet_refine: usize,
+    /// Root stress study: the first position also at 2 and 4 times the
+    /// fillet's elements, Richardson's extrapolation and the grid
+    /// convergence index (fe.json `root_stress_gci`).
+    #[arg(long)]
+    pub root_study: bool,
     /// Mounting errors.
     #[command(flatten)]
     pub mounting: MountingArgs,
@@ -580,6 +589,8 @@ pub fn run(cli: Cli) -> Result<String, Error> {
                 friction: a.friction,
                 dynamic: a.dynamic,
                 dynamic_increments: a.dynamic_increments,
+                fillet_refine: a.fillet_refine,
+                root_study: a.root_study,
             };
             jobs::fe::fe_job(&spec, trust(a.trust), &req, &a.out)
         }

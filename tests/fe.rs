@@ -4,7 +4,7 @@
 
 use bevelforge::fe::cases::{cantilever, cylinder_on_block, CylinderSettings, STEEL};
 use bevelforge::fe::inp::Elastic;
-use bevelforge::fe::{dat, frd, post};
+use bevelforge::fe::{dat, frd, post, vtu};
 use bevelforge::jobs::ccx::run_ccx;
 use bevelforge::stress::hertz::{contact_modulus, line_contact, LineContact};
 
@@ -128,6 +128,76 @@ fn cantilever_root_stress_matches_beam_theory() {
         force * l.powi(3) / (3.0 * STEEL.young_mpa * i) + force * l / (5.0 / 6.0 * g * w * h);
     let got = -tip.rows[0].1[1];
     assert!((got / expect - 1.0).abs() < 0.02, "{got} vs {expect}");
+    // model.vtu of the same solve (issue 22 item 7), read back: the
+    // tip's two reference nodes left out; at the root's tension edge the
+    // stress tensor's XX, the max principal and von Mises are the beam's
+    // sigma (a uniaxial state: sigma_1 = sigma_vM = sigma_xx), within 5 %;
+    // at the tip section the displacement is the beam's deflection, 2 %.
+    let text = vtu::grid(&case.deck.mesh, &f, &vtu::CellIds::default());
+    let pts = vtu_points(&text);
+    assert_eq!(pts.len(), case.deck.mesh.nodes.len() - 2);
+    let tensor = vtu_array(&text, "stress_MPa");
+    let p1 = vtu_array(&text, "max_principal_stress_MPa");
+    let vm = vtu_array(&text, "von_mises_stress_MPa");
+    let u = vtu_array(&text, "displacement_mm");
+    assert_eq!(
+        (tensor.len(), p1.len(), u.len()),
+        (6 * pts.len(), pts.len(), 3 * pts.len())
+    );
+    // The units, in the file's field data (a VTK String array: bytes, 0-ended).
+    let units: String = vtu_array(&text, "units")
+        .iter()
+        .take_while(|b| **b != 0.0)
+        .map(|b| *b as u8 as char)
+        .collect();
+    assert!(units.contains("stress and pressure MPa"), "{units}");
+    let mut edge = 0;
+    for (i, p) in pts.iter().enumerate() {
+        if p[0].abs() < 1e-9 && (p[1] - 0.5 * h).abs() < 1e-9 {
+            edge += 1;
+            for v in [tensor[6 * i], p1[i], vm[i]] {
+                assert!((v / beam - 1.0).abs() < 0.05, "point {i}: {v} vs {beam}");
+            }
+        }
+        if (p[0] - l).abs() < 1e-9 {
+            assert!(
+                (-u[3 * i + 1] / expect - 1.0).abs() < 0.02,
+                "tip {i}: {}",
+                u[3 * i + 1]
+            );
+        }
+    }
+    assert_eq!(edge, case.root_tension_nodes.len());
+}
+
+/// The numbers of the VTU `DataArray` named `name` (ascii), read the way
+/// any VTU reader takes them: the text between the tag and its close.
+fn vtu_array(text: &str, name: &str) -> Vec<f64> {
+    let tag = format!("Name=\"{name}\"");
+    let at = text
+        .find(&tag)
+        .unwrap_or_else(|| panic!("no {name} in the VTU"));
+    let body = &text[at..];
+    let start = body.find('>').unwrap() + 1;
+    let end = body.find("</DataArray>").unwrap();
+    body[start..end]
+        .split_whitespace()
+        .map(|v| v.parse().unwrap())
+        .collect()
+}
+
+/// The points of a VTU (the first Float64 array, in <Points>).
+fn vtu_points(text: &str) -> Vec<[f64; 3]> {
+    let at = text.find("<Points>").unwrap();
+    let body = &text[at..];
+    let start = body.find('>').unwrap() + 1;
+    let start = start + body[start..].find('>').unwrap() + 1;
+    let end = body.find("</DataArray>").unwrap();
+    let v: Vec<f64> = body[start..end]
+        .split_whitespace()
+        .map(|v| v.parse().unwrap())
+        .collect();
+    v.chunks(3).map(|c| [c[0], c[1], c[2]]).collect()
 }
 
 mod common;
@@ -231,6 +301,7 @@ fn gleason_pair_torque_balance_and_outputs() {
             "coarse",
             "--positions",
             "1",
+            "--root-study",
         ],
         &dir,
     );
@@ -274,6 +345,50 @@ fn gleason_pair_torque_balance_and_outputs() {
     ] {
         assert!(json[key].as_f64().unwrap() > 0.0, "{key}");
     }
+    // One loaded-TE definition (issue 22 item 5): FE's, like LTCA's, from
+    // nominal (the unloaded TE at first touch with the backlash offset,
+    // plus the approach). The two methods' approaches differ by tens of
+    // percent at most, while the backlash offset alone is several times
+    // the approach (here about 750 against 120 urad): measured from first
+    // touch FE would miss LTCA by six approaches.
+    let lte = p["loaded_te_rad"].as_f64().unwrap();
+    let approach = p["loaded_approach_rad"].as_f64().unwrap();
+    let lt = json["analytic"]["ltca_loaded_te_rad"][0].as_f64().unwrap();
+    eprintln!("loaded TE FE {lte} (approach {approach}), LTCA {lt} rad");
+    assert!((lte - lt).abs() < 0.25 * approach, "FE {lte} vs LTCA {lt}");
+    assert!(md.contains("here as in LTCA"), "{md}");
+    // Root stress (item 4): the mid-face value at 1, 2 and 4 times the
+    // fillet's elements converges with a grid convergence index (Roache;
+    // Celik et al. 2008) below 5 % for both members; printed beside ISO
+    // 10300 sigma_F0 and AGMA s_t as ratios (not asserted equal).
+    let gci = &json["root_stress_gci"];
+    eprintln!("root study {}", json["root_study"]);
+    eprintln!("root stress {}", json["root_stress"]);
+    for i in 0..2 {
+        let g = gci[i].as_f64().unwrap_or(f64::NAN);
+        assert!(g < 0.05, "member {i}: GCI {g}: {}", json["root_study"]);
+        let r = &json["root_stress"];
+        assert!(r["over_iso_sigma_f0"][i].as_f64().unwrap() > 0.0);
+        assert!(r["members"][i]["tangent_30deg_h"].as_f64().is_some());
+    }
+    assert!(md.contains("## Root stress") && md.contains("GCI"), "{md}");
+    // model.vtu (item 7): every field with its unit in its name, both
+    // members and the meshed teeth as cell data, the four reference nodes
+    // left out, and the contact pressure field's largest value is the
+    // report's peak.
+    let text = std::fs::read_to_string(fe.join("model.vtu")).unwrap();
+    let pts = vtu_points(&text);
+    assert_eq!(pts.len() as u64, json["nodes"].as_u64().unwrap() - 4);
+    for name in vtu::POINT_FIELDS {
+        assert_eq!(vtu_array(&text, name).len() % pts.len(), 0, "{name}");
+    }
+    let members = vtu_array(&text, "member_id");
+    assert_eq!(members.len() as u64, json["elements"].as_u64().unwrap());
+    assert!(members.contains(&0.0) && members.contains(&1.0));
+    let cp = vtu_array(&text, "contact_pressure_MPa");
+    let peak = cp.iter().copied().fold(0.0, f64::max);
+    let want = json["peak_contact_pressure_mpa"].as_f64().unwrap();
+    assert!((peak / want - 1.0).abs() < 1e-6, "{peak} vs {want}");
     // The mesh_stiffness.csv just written feeds the lumped model
     // (`simulation.mesh_stiffness = "fe:PATH"`, relative to the file): its
     // mean mesh stiffness is the FE one (one row: that value). Cost: 0.5 s.

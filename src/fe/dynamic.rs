@@ -359,8 +359,12 @@ pub struct DynamicSample {
     pub peak_pressure_mpa: f64,
     /// The gear's rotation about its axis from the start, rad.
     pub gear_rotation_rad: f64,
-    /// Loaded transmission error: how far the gear lags the rigid
-    /// kinematics, as gear rotation from first touch, urad (positive: lags).
+    /// Loaded transmission error as the static positions and LTCA measure
+    /// it: how far the gear lags its nominal (rigid, conjugate) position,
+    /// urad (positive: lags): the start position's unloaded TE (first
+    /// touch, the backlash offset included; not re-evaluated along the
+    /// transient, which for conjugate flanks keep it constant) plus the
+    /// lag from first touch.
     pub loaded_te_urad: f64,
     /// Pinion speed over the increment ending here (rotation change over
     /// time change), rad/s.
@@ -465,7 +469,7 @@ pub fn read_dynamic(
             gear_rotation_rad: theta2,
             // Rigid kinematics: theta2 = -theta1 z1/z2; the gear's start
             // overlaps by the overclosure, taken out first.
-            loaded_te_urad: (theta2 + theta1 / s.ratio + over_gear) * 1e6,
+            loaded_te_urad: (m.unloaded_te_rad + theta2 + theta1 / s.ratio + over_gear) * 1e6,
             pinion_speed_rad_s: speed,
             gear_contact_moment_nmm: moment,
             gear_load_nmm: s.gear_load_nmm(time),

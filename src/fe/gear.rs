@@ -160,6 +160,9 @@ pub struct MemberMesh {
     pub rim_nodes: Vec<usize>,
     /// Height fraction where the fillet ends and the flank begins.
     pub fillet_top: f64,
+    /// The tooth of each element (a rim element: the tooth whose pitch of
+    /// rim it lies under), in element order.
+    pub element_tooth: Vec<i64>,
 }
 
 /// The finely meshed contact zone of a tooth in contact at this roll
@@ -327,6 +330,7 @@ pub fn member_mesh(
 
     let mut mesh = HexMesh::default();
     let mut blocks: Vec<(i64, Block, Block, Vec<f64>)> = Vec::new();
+    let mut element_tooth = Vec::new();
     for &k in teeth {
         let turn = k as f64 * pitch;
         let us = across_params(d, band(k));
@@ -342,6 +346,7 @@ pub fn member_mesh(
                 .skip(1)
                 .map(|x| hf + x * (1.0 - hf)),
         );
+        let before = mesh.elements.len();
         let tb = mesh.add_block(&us, &hs, &ts, |u, h, t| {
             let p = side(h, t);
             let (g, a, rho) = (polar(&p), azimuth(&p), p.norm());
@@ -362,6 +367,7 @@ pub fn member_mesh(
             let rho = rho0 * tooth.ends.along(g, t) / tooth.ends.along(g0, t);
             rotate_z(&(direction(g, a) * rho), turn).into()
         });
+        element_tooth.extend(std::iter::repeat_n(k, mesh.elements.len() - before));
         blocks.push((k, tb, rb, hs));
     }
     let map = mesh.weld(1e-7 * mid.norm());
@@ -373,6 +379,7 @@ pub fn member_mesh(
         fillet_nodes: vec![],
         rim_nodes: vec![],
         fillet_top: hf,
+        element_tooth,
     };
     let nt = ts.len() - 1;
     for (k, tb, rb, hs) in &blocks {
@@ -414,6 +421,43 @@ pub fn member_mesh(
     out.rim_nodes.sort_unstable();
     out.rim_nodes.dedup();
     out
+}
+
+/// The height fraction h (0 at the root land, `fillet_top` where the
+/// fillet meets the flank; the meshes' own h) of the point on the right
+/// fillet at face fraction `t` where the fillet's tangent makes `angle`
+/// (rad) with the tooth's centre line, in the tooth's transverse section
+/// (the sphere through the point: polar-angle change against arc along
+/// the azimuth). ISO 6336-3:2019, sec. 6.2 (external gears): the critical
+/// section of the root lies at the 30-degree tangent point, where
+/// sigma_F0 is rated. `None` where the fillet's tangent does not pass
+/// through `angle`.
+pub fn fillet_tangent_point(model: &GearModel, fillet_top: f64, t: f64, angle: f64) -> Option<f64> {
+    // The tangent's angle to the centre line (the height direction) at s.
+    let tilt = |s: f64| {
+        let ds = 1e-5;
+        let (a, b) = (
+            model.ring_point(RingFace::RightFillet, (s - ds).max(0.0), t),
+            model.ring_point(RingFace::RightFillet, (s + ds).min(1.0), t),
+        );
+        let along_height = (polar(&b) - polar(&a)).abs();
+        let across = (azimuth(&b) - azimuth(&a)).abs() * polar(&a).sin();
+        across.atan2(along_height)
+    };
+    let f = |s: f64| tilt(s) - angle;
+    let (mut lo, mut hi) = (1e-4, 1.0 - 1e-4);
+    if f(lo) * f(hi) > 0.0 {
+        return None;
+    }
+    for _ in 0..60 {
+        let m = 0.5 * (lo + hi);
+        if f(m) * f(lo) > 0.0 {
+            lo = m;
+        } else {
+            hi = m;
+        }
+    }
+    Some(0.5 * (lo + hi) * fillet_top)
 }
 
 #[cfg(test)]

@@ -11,6 +11,7 @@
 //! Units: mm, N, MPa, rad.
 
 pub mod cases;
+pub mod convergence;
 pub mod dat;
 pub mod dynamic;
 pub mod frd;

@@ -88,6 +88,10 @@ pub struct PairModel {
     pub gear_offset: f64,
     /// The overclosure as pinion rotation, rad.
     pub overclosure_pinion_rad: f64,
+    /// The unloaded transmission error at this roll, gear rad: the gear's
+    /// rotation from nominal (rigid, conjugate) to first touch, the
+    /// backlash offset included (the TCA's, as LTCA's `unloaded_te_rad`).
+    pub unloaded_te_rad: f64,
     /// Nodes of the pinion (first) and gear meshes in the deck: offset of
     /// the gear's nodes.
     pub gear_node_offset: usize,
@@ -106,6 +110,10 @@ pub struct PairModel {
     pub gear_teeth: Vec<i64>,
     /// Pinion base-cone radius at mid-face Rm sin(delta_b1), mm.
     pub base_radius_pinion: f64,
+    /// Per member, the height fraction of the fillet's 30-degree tangent
+    /// point at mid-face (ISO 6336-3's critical section;
+    /// [`super::gear::fillet_tangent_point`]).
+    pub fillet_30deg_h: [Option<f64>; 2],
 }
 
 /// `n` consecutive tooth numbers whose mid-face pitch points lie nearest
@@ -370,11 +378,16 @@ pub fn pair_model(
             ..Step::default()
         }],
     };
+    let fillet_30deg_h = [0, 1].map(|i| {
+        let top = if i == 0 { pm.fillet_top } else { gm.fillet_top };
+        super::gear::fillet_tangent_point(&models[i], top, 0.5, 30f64.to_radians())
+    });
     PairModel {
         deck,
         pinion_roll: phi1,
         gear_offset,
         overclosure_pinion_rad: over * rb2 / rb1,
+        unloaded_te_rad: state.transmission_error,
         gear_node_offset: off,
         members: [pm, gm],
         ref_nodes: [(p_ref, p_rot), (g_ref, g_rot)],
@@ -383,6 +396,7 @@ pub fn pair_model(
         pinion_teeth,
         gear_teeth,
         base_radius_pinion: rb1,
+        fillet_30deg_h,
     }
 }
 

@@ -26,6 +26,43 @@ pub struct Analytic {
     pub ltca_loaded_te_rad: Vec<f64>,
     /// ISO 6336-1 single pair stiffness c', N/(mm um).
     pub iso_single_stiffness_n_mm_um: f64,
+    /// AGMA 2003 bending stress number s_t (pinion, gear) at the same
+    /// load, MPa (None: J neither computed nor given).
+    pub agma_st_mpa: [Option<f64>; 2],
+}
+
+/// The run's root stress (fe.json `root_stress`): at the position whose
+/// mid-face value is largest, per member, with the standards' values at
+/// the same load as ratios (not expected equal: ISO 10300 and AGMA rate a
+/// virtual spur section with their own form and concentration factors).
+#[derive(Debug, Clone, Serialize)]
+pub struct RootSummary {
+    /// Which stress, where.
+    pub which: &'static str,
+    /// Index of the position (in `positions`), per member.
+    pub position: [usize; 2],
+    /// Per member.
+    pub members: [super::results::RootStress; 2],
+    /// Elements up each fillet in the run's model.
+    pub fillet_elements: usize,
+    /// FE mid-face value over ISO 10300 sigma_F0, per member, 1.
+    pub over_iso_sigma_f0: [f64; 2],
+    /// FE mid-face value over AGMA s_t, per member, 1.
+    pub over_agma_st: [Option<f64>; 2],
+}
+
+/// The root stress study (`--root-study`): the first position solved with
+/// 1, 2 and 4 times the run's elements up each fillet (nothing else
+/// changed), the mid-face value of each, and Richardson's extrapolation.
+#[derive(Debug, Clone, Serialize)]
+pub struct RootStudy {
+    /// Elements up each fillet, coarse to fine.
+    pub fillet_elements: [usize; 3],
+    /// Mid-face root stress per member at each, coarse to fine, MPa.
+    pub mid_face_mpa: [[f64; 3]; 2],
+    /// Richardson's extrapolation and the GCI per member (None: no
+    /// monotone change to extrapolate).
+    pub richardson: [Option<super::convergence::Richardson>; 2],
 }
 
 /// The whole run's report (fe.json).
@@ -52,8 +89,19 @@ pub struct FeReport {
     pub stick_slope_n_per_mm3: f64,
     /// Largest contact pressure over the positions, MPa.
     pub peak_contact_pressure_mpa: f64,
-    /// Largest root tensile stress over the positions and members, MPa.
+    /// Largest max principal stress over every fillet node (ends
+    /// included), positions and members, MPa: see `root_stress` for the
+    /// value the standards compare.
     pub max_root_stress_mpa: f64,
+    /// The root stress as the standards extract it.
+    pub root_stress: RootSummary,
+    /// Grid convergence index of the mid-face root stress per member
+    /// (`--root-study`), 1 (0.02: 2 %); None without the study or where
+    /// the three values do not converge monotonically.
+    pub root_stress_gci: Option<[Option<f64>; 2]>,
+    /// The root stress study (`--root-study`).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub root_study: Option<RootStudy>,
     /// Mean mesh stiffness over the positions, N/um.
     pub mesh_stiffness_n_per_um: f64,
     /// Mean mesh stiffness per unit face width, N/(mm um).
@@ -179,6 +227,13 @@ pub fn report_md(r: &FeReport) -> String {
             p.nodal_pressure_force_n
         );
     }
+    s.push_str(&root_md(r));
+    s.push_str(
+        "\nLoaded TE (LTE), here as in LTCA: the gear's lag behind its nominal (rigid, conjugate) \
+         position under load, gear rad: the unloaded TE at first touch (the backlash offset \
+         included) plus the loaded approach; the mesh stiffness is taken from the approach alone \
+         (fe.json `loaded_approach_rad`).\n",
+    );
     s.push_str(
         "\nccx's contact force sums its integration points' forces and balances the load; \
          the nodal CPRESS field integrated over the flank faces exceeds it where the band's \
@@ -191,6 +246,64 @@ pub fn report_md(r: &FeReport) -> String {
     s.push_str(&averaged_md(a.hertz_p0_mpa, a.hertz_half_width_mm));
     if let Some(d) = &r.dynamic {
         s.push_str(&dynamic_md(d));
+    }
+    s
+}
+
+/// The root stress section of report.md.
+pub fn root_md(r: &FeReport) -> String {
+    let rs = &r.root_stress;
+    let mut s = format!(
+        "\n## Root stress\n\n{} ({} elements up each fillet).\n\n",
+        rs.which, rs.fillet_elements
+    );
+    s.push_str("| member | mid-face, MPa (at h) | at the 30-degree tangent point, MPa (h) | toe third, MPa | heel third, MPa | FE / ISO 10300 sigma_F0 | FE / AGMA s_t |\n|---|---|---|---|---|---|---|\n");
+    for (i, name) in ["pinion", "gear"].iter().enumerate() {
+        let m = &rs.members[i];
+        let _ = writeln!(
+            s,
+            "| {name} | {:.1} ({:.3}) | {:.1} ({:.3}) | {:.1} | {:.1} | {:.3} ({:.1} MPa) | {} |",
+            m.mid_face_mpa,
+            m.mid_face_h,
+            m.at_30deg_mpa,
+            m.tangent_30deg_h,
+            m.toe_mpa,
+            m.heel_mpa,
+            rs.over_iso_sigma_f0[i],
+            r.analytic.iso_sigma_f0_mpa[i],
+            match (rs.over_agma_st[i], r.analytic.agma_st_mpa[i]) {
+                (Some(x), Some(st)) => format!("{x:.3} ({st:.1} MPa)"),
+                _ => "not rated".into(),
+            }
+        );
+    }
+    match &r.root_study {
+        Some(st) => {
+            let _ = writeln!(
+                s,
+                "\nConvergence (first position, {} / {} / {} elements up each fillet, nothing else changed; Richardson extrapolation and Roache's GCI, Celik et al. 2008):\n",
+                st.fillet_elements[0], st.fillet_elements[1], st.fillet_elements[2]
+            );
+            s.push_str("| member | mid-face, MPa, coarse / medium / fine | order p | extrapolated, MPa | GCI (fine) |\n|---|---|---|---|---|\n");
+            for (i, name) in ["pinion", "gear"].iter().enumerate() {
+                let v = st.mid_face_mpa[i];
+                let _ = match &st.richardson[i] {
+                    Some(x) if x.monotone => writeln!(
+                        s,
+                        "| {name} | {:.1} / {:.1} / {:.1} | {:.2} | {:.1} | {:.2} % |",
+                        v[0], v[1], v[2], x.order, x.extrapolated, 100.0 * x.gci_fine
+                    ),
+                    _ => writeln!(
+                        s,
+                        "| {name} | {:.1} / {:.1} / {:.1} | not monotone: no estimate | | |",
+                        v[0], v[1], v[2]
+                    ),
+                };
+            }
+        }
+        None => s.push_str(
+            "\nNo convergence estimate for the root stress in this run (`--root-study` solves the first position at 2 and 4 times the fillet's elements and gives the GCI).\n",
+        ),
     }
     s
 }

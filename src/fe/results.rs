@@ -85,6 +85,101 @@ pub struct ContactNode {
     pub slip_mm: f64,
 }
 
+/// One member's root stress as the standards extract it: the largest
+/// maximum principal stress at the fillet's surface nodes on the tensile
+/// side (the fillet of the flank whose mid-face fillet carries the larger
+/// value: the loaded flank's), the rigid rim surface and the reference
+/// nodes left out (only the tooth blocks' fillet surface nodes are
+/// searched). Mid-face is the t = 0.5 section, where ISO 10300 rates its
+/// virtual cylindrical gear; toe and heel are the end thirds of the face.
+#[derive(Debug, Clone, Copy, Serialize)]
+pub struct RootStress {
+    /// The tensile side's flank.
+    pub tensile_flank: Flank,
+    /// The tooth whose mid-face fillet carries the largest value.
+    pub tooth: i64,
+    /// Largest max principal stress up the fillet at mid-face, MPa.
+    pub mid_face_mpa: f64,
+    /// Where up the fillet (height fraction h, 0 at the root land).
+    pub mid_face_h: f64,
+    /// Max principal stress at mid-face at the fillet's 30-degree tangent
+    /// point (ISO 6336-3 sec. 6.2's critical section), linear in h between
+    /// the fillet nodes, MPa; NaN where the point was not found.
+    pub at_30deg_mpa: f64,
+    /// Height fraction of the 30-degree tangent point; NaN if not found.
+    pub tangent_30deg_h: f64,
+    /// Largest over the toe third of the face (t <= 1/3), MPa.
+    pub toe_mpa: f64,
+    /// Largest over the heel third of the face (t >= 2/3), MPa.
+    pub heel_mpa: f64,
+}
+
+/// The root stress of member `member` from the max principal stress at
+/// each fillet surface node (`p1`, by deck node).
+fn root_stress(
+    m: &PairModel,
+    member: usize,
+    p1: &dyn Fn(usize) -> Option<f64>,
+) -> Option<RootStress> {
+    let nodes = deck_nodes(m, member, &m.members[member].fillet_nodes);
+    // The node row nearest mid-face.
+    let t_mid = nodes
+        .iter()
+        .map(|s| s.t)
+        .min_by(|a, b| (a - 0.5).abs().total_cmp(&(b - 0.5).abs()))?;
+    // Mid-face profile up the fillet per (tooth, flank): (h, p1) sorted by h.
+    let mut profiles: BTreeMap<(i64, bool), Vec<(f64, f64)>> = BTreeMap::new();
+    for s in nodes.iter().filter(|s| (s.t - t_mid).abs() < 1e-12) {
+        if let Some(v) = p1(s.node) {
+            profiles
+                .entry((s.tooth, s.flank == Flank::Left))
+                .or_default()
+                .push((s.h, v));
+        }
+    }
+    let peak = |p: &[(f64, f64)]| {
+        p.iter().copied().fold(
+            (f64::NAN, f64::NEG_INFINITY),
+            |a, x| if x.1 > a.1 { x } else { a },
+        )
+    };
+    let ((tooth, left), profile) = profiles
+        .iter_mut()
+        .map(|(k, p)| {
+            p.sort_by(|a, b| a.0.total_cmp(&b.0));
+            (*k, p.clone())
+        })
+        .max_by(|a, b| peak(&a.1).1.total_cmp(&peak(&b.1).1))?;
+    let (mid_h, mid) = peak(&profile);
+    let flank = if left { Flank::Left } else { Flank::Right };
+    let h30 = m.fillet_30deg_h[member].unwrap_or(f64::NAN);
+    let at30 = profile
+        .windows(2)
+        .find(|w| w[0].0 <= h30 && h30 <= w[1].0)
+        .map(|w| {
+            let f = (h30 - w[0].0) / (w[1].0 - w[0].0).max(1e-300);
+            w[0].1 + f * (w[1].1 - w[0].1)
+        })
+        .unwrap_or(f64::NAN);
+    let third = |keep: &dyn Fn(f64) -> bool| {
+        nodes
+            .iter()
+            .filter(|s| s.tooth == tooth && s.flank == flank && keep(s.t))
+            .filter_map(|s| p1(s.node))
+            .fold(f64::NEG_INFINITY, f64::max)
+    };
+    Some(RootStress {
+        tensile_flank: flank,
+        tooth,
+        mid_face_mpa: mid,
+        mid_face_h: mid_h,
+        at_30deg_mpa: at30,
+        tangent_30deg_h: h30,
+        toe_mpa: third(&|t| t <= 1.0 / 3.0),
+        heel_mpa: third(&|t| t >= 2.0 / 3.0),
+    })
+}
+
 /// Results of one position.
 #[derive(Debug, Clone, Serialize)]
 pub struct FePositionResult {
@@ -105,11 +200,24 @@ pub struct FePositionResult {
     pub max_root_stress_mpa: [f64; 2],
     /// Where, per member.
     pub root_at: [FlankSpot; 2],
+    /// The root stress per member as the standards extract it (mid-face,
+    /// the 30-degree tangent point, toe and heel apart).
+    pub root: [RootStress; 2],
     /// Pinion rotation under load from first touch (the solver's rotation
     /// plus the initial overclosure), rad.
     pub pinion_rotation_rad: f64,
-    /// Loaded transmission error as gear rotation (z1/z2 of the pinion's), rad.
+    /// Loaded transmission error, gear rad, measured as LTCA measures it
+    /// (one definition in both, issue 22): the gear's lag behind its
+    /// nominal (rigid, conjugate) position under load, i.e. the unloaded
+    /// TE at this roll (first touch, the backlash offset included) plus
+    /// the loaded approach [`Self::loaded_approach_rad`].
     pub loaded_te_rad: f64,
+    /// The loaded approach from first touch as gear rotation (z1/z2 of the
+    /// pinion's rotation under load), rad: what the mesh stiffness is
+    /// taken from.
+    pub loaded_approach_rad: f64,
+    /// The unloaded TE at this roll (the model's first touch), gear rad.
+    pub unloaded_te_rad: f64,
     /// Mesh stiffness T1 / (rb1^2 theta1), N/um.
     pub mesh_stiffness_n_per_um: f64,
     /// Reaction moment of the held gear about its axis, N*mm.
@@ -307,6 +415,12 @@ pub fn read_position(
             }
         }
     }
+    let p1_at = |n: usize| stress.values.get(&n).map(|v| principal(v)[0]);
+    let root_std = [0, 1]
+        .map(|i| root_stress(m, i, &p1_at))
+        .into_iter()
+        .collect::<Option<Vec<RootStress>>>()
+        .ok_or_else(|| missing("stress at the mid-face fillet nodes"))?;
     let (_, p_rot) = m.ref_nodes[0];
     let (_, g_rot) = m.ref_nodes[1];
     let disp = dat::at_step_end(dat_blocks, "displacements", "REFS", 1)
@@ -334,8 +448,11 @@ pub fn read_position(
         pairs,
         max_root_stress_mpa: root,
         root_at,
+        root: [root_std[0], root_std[1]],
         pinion_rotation_rad: theta1,
-        loaded_te_rad: theta1 * ratio,
+        loaded_te_rad: m.unloaded_te_rad + theta1 * ratio,
+        loaded_approach_rad: theta1 * ratio,
+        unloaded_te_rad: m.unloaded_te_rad,
         // N/mm -> N/um.
         mesh_stiffness_n_per_um: torque_pinion_nmm / (rb1 * rb1 * theta1) * 1e-3,
         gear_reaction_nmm: gear_reaction,

@@ -5,11 +5,12 @@
 //! solver, which the job layer does (`jobs::fe`). Pure: typed inputs in,
 //! typed results out. Units: mm, N, N*mm, MPa, rad.
 
+use super::convergence::richardson;
 use super::dynamic::{DynamicSettings, MemberInertia};
 use super::gear::Level;
 use super::pair::{pair_model, PairModel, PairSettings};
-use super::report::{Analytic, DynamicReport, FeReport};
-use super::results::FePositionResult;
+use super::report::{Analytic, DynamicReport, FeReport, RootStudy, RootSummary};
+use super::results::{FePositionResult, RootStress};
 use crate::design::stated::{design_spec, Trust};
 use crate::design::PairDesign;
 use crate::error::Error;
@@ -43,7 +44,16 @@ pub struct FeRequest {
     /// Increments of the transient at full speed (`--dynamic-increments`);
     /// `None`: the positions (one mesh cycle).
     pub dynamic_increments: Option<usize>,
+    /// Elements up each fillet as a multiple of the level's count
+    /// (`--fillet-refine`), 1 to 4.
+    pub fillet_refine: usize,
+    /// Also solve the first position at 2 and 4 times the fillet's
+    /// elements and extrapolate the root stress (`--root-study`).
+    pub root_study: bool,
 }
+
+/// The fillet refinements of the root stress study, times the run's own.
+pub const ROOT_STUDY_REFINEMENTS: [usize; 3] = [1, 2, 4];
 
 /// Increments of the transient's smooth start (speed and load from 0 to
 /// full), each one roll-position interval long.
@@ -104,6 +114,20 @@ pub fn validate(r: &FeRequest) -> Result<(), SpecError> {
                 "a pinion roll of -360 to 360 degrees",
             ));
         }
+    }
+    if !(1..=4).contains(&r.fillet_refine) {
+        return Err(bad(
+            "--fillet-refine",
+            r.fillet_refine.to_string(),
+            "1 to 4",
+        ));
+    }
+    if r.root_study && r.dynamic {
+        return Err(bad(
+            "--root-study",
+            "with --dynamic".into(),
+            "a static run only",
+        ));
     }
     if !(1..=7).contains(&r.teeth) {
         return Err(bad("--teeth", r.teeth.to_string(), "1 to 7"));
@@ -210,10 +234,16 @@ impl FeStudy {
         let hz = super::pair::nominal_contact(&design, t1, e_star);
         let settings = PairSettings {
             teeth: req.teeth,
-            density: super::gear::for_crowning(
-                req.level.density(),
-                spec.pinion.crowning > 0.0 || spec.gear.crowning > 0.0,
-            ),
+            density: {
+                let d = super::gear::for_crowning(
+                    req.level.density(),
+                    spec.pinion.crowning > 0.0 || spec.gear.crowning > 0.0,
+                );
+                super::gear::Density {
+                    fillet: d.fillet * req.fillet_refine,
+                    ..d
+                }
+            },
             torque_pinion_nmm: t1,
             // Each member its own material (E* above combines them).
             materials: [0, 1].map(|i| super::inp::Elastic {
@@ -274,13 +304,23 @@ impl FeStudy {
         pair_model(&self.design, &self.models, &self.settings, phi)
     }
 
+    /// The model at pinion roll `phi` with `factor` times this run's
+    /// elements up each fillet (the root stress study).
+    pub fn model_refined(&self, phi: f64, factor: usize) -> PairModel {
+        let mut s = self.settings;
+        s.density.fillet *= factor;
+        pair_model(&self.design, &self.models, &s, phi)
+    }
+
     /// Solves of one position's model in this run: the positions, or the
-    /// transient's increments and its static start.
+    /// transient's increments and its static start; the root study's two
+    /// finer solves count as 2 and 4 (their fillets' elements grow, the
+    /// rest does not: an upper bound).
     pub fn solves(&self) -> usize {
         if self.req.dynamic {
             RAMP_INCREMENTS + self.req.dynamic_increments.unwrap_or(self.req.positions) + 1
         } else {
-            self.rolls.len()
+            self.rolls.len() + if self.req.root_study { 6 } else { 0 }
         }
     }
 
@@ -343,12 +383,15 @@ impl FeStudy {
     }
 
     /// The run's report from the positions' results (in roll order), the
-    /// first position's model and the transient's report.
+    /// first position's model, the transient's report and the root
+    /// study's finer solves of the first position (2 and 4 times the
+    /// fillet's elements).
     pub fn report(
         &self,
         model0: &PairModel,
         results: Vec<FePositionResult>,
         dynamic: Option<DynamicReport>,
+        finer: Option<[[RootStress; 2]; 2]>,
     ) -> FeReport {
         let design = &self.design;
         let (p, g) = (&design.pinion, &design.gear);
@@ -365,7 +408,55 @@ impl FeStudy {
         let hfp = 0.5 * (p.dedendum + g.dedendum) / design.module;
         let e_star = self.settings.e_star_mpa;
         let b = self.hertz.half_width_mm;
+        let iso_f0 = self.rating.iso10300.sigma_f0_mpa;
+        let agma_st = self.rating.agma2003.bending_stress_mpa;
+        let position = [0, 1].map(|i| {
+            (0..results.len())
+                .max_by(|&a, &b| {
+                    results[a].root[i]
+                        .mid_face_mpa
+                        .total_cmp(&results[b].root[i].mid_face_mpa)
+                })
+                .unwrap_or(0)
+        });
+        let members = [0, 1].map(|i| results[position[i]].root[i]);
+        let root_stress = RootSummary {
+            which: "maximum principal stress at the fillet surface nodes, tensile side (the loaded flank's fillet); mid-face is the t = 0.5 section (ISO 10300's virtual gear section), toe and heel the end thirds; the 30-degree tangent point is ISO 6336-3's critical section; the rigid rim surface and the reference nodes are not searched",
+            position,
+            members,
+            fillet_elements: self.settings.density.fillet,
+            over_iso_sigma_f0: [0, 1].map(|i| members[i].mid_face_mpa / iso_f0[i]),
+            over_agma_st: [0, 1].map(|i| agma_st[i].map(|st| members[i].mid_face_mpa / st)),
+        };
+        let root_study = finer.map(|f| {
+            let first = &results[0].root;
+            let mid_face_mpa = [0, 1].map(|i| {
+                [
+                    first[i].mid_face_mpa,
+                    f[0][i].mid_face_mpa,
+                    f[1][i].mid_face_mpa,
+                ]
+            });
+            let n = ROOT_STUDY_REFINEMENTS.map(|k| k * self.settings.density.fillet);
+            // Element size up the fillet ~ 1 / count; fine first.
+            let h = [1.0 / n[2] as f64, 1.0 / n[1] as f64, 1.0 / n[0] as f64];
+            RootStudy {
+                fillet_elements: n,
+                mid_face_mpa,
+                richardson: [0, 1].map(|i| {
+                    let v = mid_face_mpa[i];
+                    richardson([v[2], v[1], v[0]], h)
+                }),
+            }
+        });
+        let root_stress_gci = root_study.as_ref().map(|st| {
+            st.richardson
+                .map(|r| r.filter(|x| x.monotone).map(|x| x.gci_fine))
+        });
         FeReport {
+            root_stress,
+            root_stress_gci,
+            root_study,
             name: self.name.clone(),
             mesh: self.req.level,
             elements: model0.deck.mesh.elements.len(),
@@ -399,6 +490,7 @@ impl FeStudy {
                     hfp,
                     design.pressure_angle,
                 ),
+                agma_st_mpa: agma_st,
             },
             dynamic,
         }

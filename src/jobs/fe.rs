@@ -70,6 +70,27 @@ pub fn fe_outputs(
         }
     }
     let (model0, frd0) = first.expect("at least one position");
+    // The root stress study: the first position with finer fillets only.
+    let finer = if req.root_study {
+        let mut roots = Vec::new();
+        for k in &crate::fe::study::ROOT_STUDY_REFINEMENTS[1..] {
+            let model = study.model_refined(study.rolls[0], *k);
+            let out = solve(
+                model.deck.to_inp(),
+                &format!("root-x{k}"),
+                req.keep,
+                &mut kept,
+            )?;
+            let f = frd::parse(&out.frd).map_err(Error::Fe)?;
+            let d = dat::parse(&out.dat).map_err(Error::Fe)?;
+            let totals = dat::contact_totals(&out.dat);
+            let r = read_position(&model, &f, &d, totals.as_ref(), t1, teeth).map_err(Error::Fe)?;
+            roots.push(r.root);
+        }
+        Some([roots[0], roots[1]])
+    } else {
+        None
+    };
     let dynamic = if req.dynamic {
         let ds = study.dynamic_settings();
         let deck = crate::fe::dynamic::dynamic_deck(&model0, &ds);
@@ -86,7 +107,7 @@ pub fn fe_outputs(
     } else {
         None
     };
-    let rep = study.report(&model0, results, dynamic);
+    let rep = study.report(&model0, results, dynamic, finer);
     let (mut files, msg) = outputs(&rep, &model0, &frd0);
     kept.append(&mut files);
     Ok((kept, msg))

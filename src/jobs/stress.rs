@@ -137,6 +137,30 @@ pub fn table(r: &StressReport) -> String {
             );
         }
     }
+    if let Some(e) = &a.geometry_j_edge_radius {
+        let _ = writeln!(
+            s,
+            "J's tool edge radius ({} basis): {:.4} / {:.4} mm at the heel (geometry's own {:.4} / {:.4} mm). {}.",
+            e.basis,
+            e.edge_radius_mm[0],
+            e.edge_radius_mm[1],
+            e.geometry_edge_radius_mm[0],
+            e.geometry_edge_radius_mm[1],
+            e.note
+        );
+        let _ = writeln!(
+            s,
+            "J pinion / gear at 0.5x that radius {:.4} / {:.4}, at it {:.4} / {:.4}, at 1.5x {:.4} / {:.4}, at the geometry's {:.4} / {:.4}",
+            e.j_at_half[0],
+            e.j_at_half[1],
+            e.j[0],
+            e.j[1],
+            e.j_at_one_and_a_half[0],
+            e.j_at_one_and_a_half[1],
+            e.j_at_geometry[0],
+            e.j_at_geometry[1]
+        );
+    }
     let _ = writeln!(s, "\n| result | pinion | gear |\n|---|---|---|");
     let _ = writeln!(
         s,

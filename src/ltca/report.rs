@@ -205,7 +205,7 @@ pub fn text(r: &LtcaReport, d: &PairDesign) -> String {
     );
     let _ = writeln!(
         m,
-        "loaded TE p-p                  {:.4} urad ({:.4} um at the gear's outer pitch circle); unloaded {:.4} urad",
+        "loaded TE p-p                  {:.4} urad ({:.4} um at the gear's outer pitch circle); unloaded {:.4} urad (loaded TE from nominal: unloaded TE at first touch, backlash offset included, plus the loaded approach; FE measures it the same way)",
         s.loaded_te_peak_to_peak_rad * 1e6,
         s.loaded_te_peak_to_peak_rad * r2 * 1e3,
         s.unloaded_te_peak_to_peak_rad * 1e6

@@ -13,7 +13,7 @@
 //! 2003 annex D; Shigley Figs. 15-6, 15-7), override them, and the report
 //! says which was used.
 
-use super::agma_bending::{bending_geometry_factors, BendingGeometry};
+use super::agma_bending::{bending_geometry_factors_with, BendingGeometry, CHART_EDGE_RADIUS};
 use super::agma_geometry::{pitting_geometry_factor, PittingGeometry};
 use super::materials::{Material, PSI_MPA};
 use crate::design::PairDesign;
@@ -69,6 +69,10 @@ pub struct AgmaRating {
     /// Which J each member's bending stress used (pinion, gear): "computed",
     /// "given" (`load.agma_geometry_j_*`, overriding the computed one) or "none".
     pub geometry_j_used: [&'static str; 2],
+    /// The tool edge radius the computed J is taken on and J's
+    /// sensitivity to it; None when J is not computed.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub geometry_j_edge_radius: Option<JEdgeRadius>,
     /// Contact stress number s_c, psi (None: I neither computed nor given).
     pub contact_stress_psi: Option<f64>,
     /// Contact stress number s_c, MPa.
@@ -156,13 +160,45 @@ pub fn reliability_factor(r: f64) -> f64 {
     }
 }
 
-/// Rates the pair; `torque_pinion_lbfin` in lbf*in, `speed` in rpm.
+/// On which tool edge radius the computed J stands, and how much it moves
+/// with it: the level of J for a given radius has one outside reference
+/// only (the chart point J is calibrated on, [`CHART_EDGE_RADIUS`]).
+#[derive(Debug, Clone, Serialize)]
+pub struct JEdgeRadius {
+    /// "chart" (no `pair.tool_edge_radius`: J on the chart's calibrated
+    /// radius, 0.12 m) or "given" (J on the file's `pair.tool_edge_radius`).
+    pub basis: &'static str,
+    /// The edge radius J is computed on, at the heel, mm (pinion, gear).
+    pub edge_radius_mm: [f64; 2],
+    /// The tooth geometry's own edge radius at the heel, mm (pinion, gear):
+    /// the one the solids (and the FE model) are cut with.
+    pub geometry_edge_radius_mm: [f64; 2],
+    /// J at half the basis radius (pinion, gear); NaN where that fillet
+    /// cannot be constructed.
+    pub j_at_half: [f64; 2],
+    /// J at the basis radius (pinion, gear): the J used.
+    pub j: [f64; 2],
+    /// J at 1.5 times the basis radius (pinion, gear); NaN where the radius
+    /// reaches the mean dedendum.
+    pub j_at_one_and_a_half: [f64; 2],
+    /// J at the geometry's own edge radius (pinion, gear); NaN where it
+    /// cannot be computed.
+    pub j_at_geometry: [f64; 2],
+    /// What the reader must know about the basis.
+    pub note: String,
+}
+
+/// Rates the pair; `torque_pinion_lbfin` in lbf*in, `speed` in rpm;
+/// `edge_radius_given`: the file gives `pair.tool_edge_radius` (J is then
+/// computed on the geometry's radius, else on the chart's,
+/// [`CHART_EDGE_RADIUS`]).
 pub fn rate(
     d: &PairDesign,
     load: &LoadSpec,
     torque_pinion_lbfin: f64,
     speed: f64,
     mat: [&Material; 2],
+    edge_radius_given: bool,
 ) -> AgmaRating {
     let mut notes = Vec::new();
     let u = d.gear.teeth as f64 / d.pinion.teeth as f64;
@@ -251,13 +287,42 @@ pub fn rate(
         _ => None,
     });
     // J: a given chart value wins over the computed one, member by member.
-    let computed_j = match bending_geometry_factors(d) {
+    let geometry_edge = [d.pinion.tool_edge_radius, d.gear.tool_edge_radius];
+    let basis_edge = if edge_radius_given {
+        geometry_edge
+    } else {
+        [CHART_EDGE_RADIUS * d.module; 2]
+    };
+    let computed_j = match bending_geometry_factors_with(d, basis_edge) {
         Ok(g) => Some(g),
         Err(e) => {
             notes.push(format!("J not computed: {e}"));
             None
         }
     };
+    let j_at = |scale: f64, edge: [f64; 2]| -> [f64; 2] {
+        match bending_geometry_factors_with(d, edge.map(|e| e * scale)) {
+            Ok(g) => [g[0].j, g[1].j],
+            Err(_) => [f64::NAN; 2],
+        }
+    };
+    let geometry_j_edge_radius = computed_j.as_ref().map(|g| JEdgeRadius {
+        basis: if edge_radius_given { "given" } else { "chart" },
+        edge_radius_mm: basis_edge,
+        geometry_edge_radius_mm: geometry_edge,
+        j_at_half: j_at(0.5, basis_edge),
+        j: [g[0].j, g[1].j],
+        j_at_one_and_a_half: j_at(1.5, basis_edge),
+        j_at_geometry: j_at(1.0, geometry_edge),
+        note: format!(
+            "J is calibrated on one chart point (AGMA 2003 annex D chart, Shigley Fig. 15-7, Example 15-1's 25:25 at a tool edge radius of {CHART_EDGE_RADIUS} m; docs/agma-bending-factor-j.md); {}",
+            if edge_radius_given {
+                "here on the file's pair.tool_edge_radius, whose level no chart point checks"
+            } else {
+                "no pair.tool_edge_radius given, so J is on that chart basis, not on the geometry's derived edge radius (which gives a higher, non-conservative J)"
+            }
+        ),
+    });
     let given_j = [load.agma_geometry_j_pinion, load.agma_geometry_j_gear];
     let mut j = [None; 2];
     let mut geometry_j_used = ["none"; 2];
@@ -335,6 +400,7 @@ pub fn rate(
         geometry_i_used,
         computed_geometry_j: computed_j,
         geometry_j_used,
+        geometry_j_edge_radius,
         contact_stress_psi: contact,
         contact_stress_mpa: contact.map(|c| c * PSI_MPA),
         permissible_contact_psi: swc,

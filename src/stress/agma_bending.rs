@@ -69,8 +69,31 @@ pub struct BendingGeometry {
     pub effective_face_width_mm: f64,
 }
 
-/// J of the pinion and the gear (AGMA 2003 annex C(M), straight-bevel branch).
+/// The tool edge radius, as a coefficient of the outer module, on which
+/// the computed J matches AGMA 2003's chart (annex D; Shigley Fig. 15-7):
+/// the one chart point it is calibrated on, Shigley's Example 15-1 (25:25,
+/// chart J 0.216, computed 0.2167 at F = 0.3 Re), with the other eleven
+/// chart points then predicted within 2 % up to 60 teeth
+/// (docs/agma-bending-factor-j.md, section 4). The design's own default
+/// (c / (1 - sin alpha), 0.286 m for Gleason teeth) gives a J 12-15 %
+/// higher, which no chart point supports, so J is computed on this radius
+/// unless the file gives `pair.tool_edge_radius`.
+pub const CHART_EDGE_RADIUS: f64 = 0.12;
+
+/// J of the pinion and the gear (AGMA 2003 annex C(M), straight-bevel
+/// branch) for the design's own tool edge radius.
 pub fn bending_geometry_factors(d: &PairDesign) -> Result<[BendingGeometry; 2], GeometryError> {
+    bending_geometry_factors_with(d, [d.pinion.tool_edge_radius, d.gear.tool_edge_radius])
+}
+
+/// J of the pinion and the gear with the tool edge radius at the heel
+/// `edge_heel_mm` (pinion, gear) in place of the design's: the fillet J
+/// assumes (the Lewis parabola inscribed in it), the rest of the geometry
+/// unchanged.
+pub fn bending_geometry_factors_with(
+    d: &PairDesign,
+    edge_heel_mm: [f64; 2],
+) -> Result<[BendingGeometry; 2], GeometryError> {
     let ms = mean_section(d)?;
     let MeanSection {
         rm,
@@ -130,7 +153,7 @@ pub fn bending_geometry_factors(d: &PairDesign) -> Result<[BendingGeometry; 2], 
         // C.45M, C.46M: mean dedendum.
         let hfm = m.dedendum - 0.5 * b * m.dedendum_angle.tan();
         // The design scales the tool's edge radius with the cone distance.
-        let rho = m.tool_edge_radius * k;
+        let rho = edge_heel_mm[i] * k;
         if rho >= hfm {
             return Err(GeometryError::ToothForm(
                 names[i],

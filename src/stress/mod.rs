@@ -101,6 +101,7 @@ pub fn rate(spec: &PairSpec, trust: Trust) -> Result<StressReport, Error> {
         t1_nm * agma2003::NM_LBFIN,
         n1,
         [&mats[0], &mats[1]],
+        spec.pair.tool_edge_radius.is_some(),
     );
     let e_star = hertz::contact_modulus(
         mats[0].elastic_modulus_mpa,

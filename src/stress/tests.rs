@@ -301,6 +301,56 @@ fn agma_j_computed_follows_the_chart_for_gleason_pairs() {
     }
 }
 
+/// Without `pair.tool_edge_radius` in the file J stands on the chart's
+/// basis (issue 22 item 6): the chart values (Shigley Fig. 15-7 as
+/// digitized in r3kste/pydome, the test above) at 25:25 (the calibration
+/// point), 40:40 and 20:40 are met within the same +-0.005, though the
+/// geometry's own derived edge radius (c / (1 - sin 20 deg) = 0.286 m)
+/// would give a J 12-15 % higher. The report says which basis and gives J
+/// at 0.5 and 1.5 times the radius, which bracket it (J grows with the
+/// edge radius: docs/agma-bending-factor-j.md section 4, 0.1865 at rT -> 0
+/// to 0.2313 at 0.20 m for 25:25).
+#[test]
+fn agma_j_default_is_on_the_chart_basis() {
+    for (z1, z2, c1, c2) in [
+        (25, 25, 0.2167, 0.2167),
+        (40, 40, 0.2492, 0.2492),
+        (20, 40, 0.2404, 0.2012),
+    ] {
+        let m = 5.08;
+        let re = m * f64::hypot(z1 as f64, z2 as f64) / 2.0;
+        let b = (0.3 * re).min(10.0 * m);
+        let spec = parse_toml(&format!(
+            "[pair]\nteeth_pinion = {z1}\nteeth_gear = {z2}\nmodule = {m}\npressure_angle = 20\nface_width = {b}\ntooth_system = \"gleason\"\n[load]\nunits = \"us\"\ntorque_pinion = 1000\nspeed_pinion = 600\n"
+        ))
+        .unwrap();
+        let a = rate(&spec, Trust::Primary).unwrap().agma2003;
+        let e = a.geometry_j_edge_radius.as_ref().unwrap();
+        assert_eq!(e.basis, "chart");
+        assert!((e.edge_radius_mm[0] - 0.12 * m).abs() < 1e-12);
+        assert!(
+            (e.geometry_edge_radius_mm[0] / m - 0.286).abs() < 0.001,
+            "{:?}",
+            e.geometry_edge_radius_mm
+        );
+        assert!(e.note.contains("one chart point"), "{}", e.note);
+        let g = a.computed_geometry_j.unwrap();
+        for i in 0..2 {
+            let c = [c1, c2][i];
+            assert!(
+                (g[i].j - c).abs() <= 0.005,
+                "{z1}:{z2}: J {} vs chart {c}",
+                g[i].j
+            );
+            assert!(e.j_at_half[i] < g[i].j && g[i].j < e.j_at_one_and_a_half[i]);
+            // The geometry's own radius: 12-15 % above the chart basis
+            // (issue 22's measurement), here 10-16 %.
+            let up = e.j_at_geometry[i] / g[i].j - 1.0;
+            assert!((0.10..0.16).contains(&up), "{z1}:{z2}: +{up}");
+        }
+    }
+}
+
 /// The tooth form factor's fillet point (annex C(M) eqs. C.71M-C.78M as
 /// corrected) against a direct construction: the tool corner's centre
 /// carried through the generating roll by a rotation matrix, the fillet
