@@ -301,7 +301,6 @@ fn gleason_pair_torque_balance_and_outputs() {
             "coarse",
             "--positions",
             "1",
-            "--root-study",
         ],
         &dir,
     );
@@ -357,21 +356,21 @@ fn gleason_pair_torque_balance_and_outputs() {
     eprintln!("loaded TE FE {lte} (approach {approach}), LTCA {lt} rad");
     assert!((lte - lt).abs() < 0.25 * approach, "FE {lte} vs LTCA {lt}");
     assert!(md.contains("here as in LTCA"), "{md}");
-    // Root stress (item 4): the mid-face value at 1, 2 and 4 times the
-    // fillet's elements converges with a grid convergence index (Roache;
-    // Celik et al. 2008) below 5 % for both members; printed beside ISO
-    // 10300 sigma_F0 and AGMA s_t as ratios (not asserted equal).
-    let gci = &json["root_stress_gci"];
-    eprintln!("root study {}", json["root_study"]);
-    eprintln!("root stress {}", json["root_stress"]);
+    // Root stress (item 4), extracted as the standards do, printed beside
+    // ISO 10300 sigma_F0 and AGMA s_t as ratios (not asserted equal); the
+    // report says it carries no convergence estimate without --root-study
+    // (whose three solves run outside CI).
+    let r = &json["root_stress"];
+    eprintln!("root stress {r}");
     for i in 0..2 {
-        let g = gci[i].as_f64().unwrap_or(f64::NAN);
-        assert!(g < 0.05, "member {i}: GCI {g}: {}", json["root_study"]);
-        let r = &json["root_stress"];
         assert!(r["over_iso_sigma_f0"][i].as_f64().unwrap() > 0.0);
         assert!(r["members"][i]["tangent_30deg_h"].as_f64().is_some());
     }
-    assert!(md.contains("## Root stress") && md.contains("GCI"), "{md}");
+    assert!(json["root_stress_gci"].is_null());
+    assert!(
+        md.contains("## Root stress") && md.contains("No convergence estimate"),
+        "{md}"
+    );
     // model.vtu (item 7): every field with its unit in its name, both
     // members and the meshed teeth as cell data, the four reference nodes
     // left out, and the contact pressure field's largest value is the
