@@ -19,7 +19,7 @@
 //! - `tooth`: analytic tooth outline and flank surfaces.
 //! - `design`: the pair's numbers from its parameters.
 //! - `spec`: parameter files.
-//! - `geom`: numerics (quadrature, roots).
+//! - `geom`, `numfmt`: numerics (quadrature, roots); the one number formatter of printed text.
 //!
 //! `error` (the crate-wide error, wrapping each layer's own) stands beside
 //! them: every module may use it. Units inside: mm, rad, kg.
@@ -44,6 +44,7 @@ pub mod mesh;
 pub mod meshcheck;
 pub mod model;
 pub mod multibody;
+pub mod numfmt;
 pub mod simcore;
 pub mod spec;
 pub mod stress;

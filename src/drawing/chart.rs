@@ -12,6 +12,7 @@
 //! shows the data's own bounds).
 
 use super::svg::{Svg, P};
+use crate::numfmt::Quantity;
 
 #[cfg(test)]
 mod tests;
@@ -144,6 +145,29 @@ pub fn range_of(values: impl IntoIterator<Item = f64>, bound: Bound, pad: f64) -
         lo = lo.max(0.0);
     }
     [lo, hi]
+}
+
+/// A series levelled to its resolution: when the values' range (max - min)
+/// is below `resolution` (in the values' unit), what varies is noise of the
+/// computation, so every value is set to their mean and the curve is drawn
+/// flat instead of auto-scaled onto the noise. Returns the title note
+/// ("constant (within 0.001 urad)") when it levelled, else `None`.
+pub fn level_below(values: &mut [f64], q: Quantity, unit: &str) -> Option<String> {
+    let finite = || values.iter().copied().filter(|v| v.is_finite());
+    let (lo, hi) = finite().fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| {
+        (a.min(v), b.max(v))
+    });
+    if !(hi - lo).is_finite() || q.resolves(hi - lo) {
+        return None;
+    }
+    let n = finite().count() as f64;
+    let mean = finite().sum::<f64>() / n;
+    // The mean itself may be noise around zero: show it as the formatter would.
+    let mean = if q.resolves(mean) { mean } else { 0.0 };
+    for v in values.iter_mut().filter(|v| v.is_finite()) {
+        *v = mean;
+    }
+    Some(format!("constant (within {} {unit})", q.show(q.resolution)))
 }
 
 /// A polyline reduced to the pixel: of every run of points that fall in one

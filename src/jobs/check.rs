@@ -10,6 +10,7 @@ use crate::kinematics::check::{check_budget, run, CheckOptions, CheckReport};
 use crate::kinematics::mounting::Mounting;
 use crate::kinematics::plot::{contact_path_svg, transmission_error_svg};
 use crate::model::pair_models;
+use crate::numfmt::{ANGLE_DEG, FRACTION, LENGTH_MM, RATIO, TE_UM, TE_URAD};
 use crate::spec::{PairSpec, SpecError};
 use std::fmt::Write;
 use std::path::Path;
@@ -175,40 +176,43 @@ fn summary_text(r: &CheckReport, gear_pitch_diameter: &f64) -> String {
     let mut m = String::new();
     let _ = writeln!(
         m,
-        "{} roll positions over {:.3} deg of pinion roll ({} rows per flank)",
+        "{} roll positions over {} deg of pinion roll ({} rows per flank)",
         r.steps.len(),
-        r.options.range.to_degrees(),
+        ANGLE_DEG.of(r.options.range.to_degrees()),
         r.options.rows
     );
     for (k, v) in r.mounting.active() {
         let _ = writeln!(m, "mounting: {k} = {v}");
     }
-    let _ = writeln!(m, "contact ratio (measured)        {:.4}", s.contact_ratio);
+    let _ = writeln!(m, "contact ratio (measured)        {}", RATIO.of(s.contact_ratio));
     let _ = writeln!(
         m,
-        "transmission error p-p         {:.4} urad ({:.4} um at the gear's outer pitch circle)",
-        s.transmission_error_peak_to_peak * 1e6,
-        s.transmission_error_peak_to_peak * gear_pitch_diameter / 2.0 * 1e3
+        "transmission error p-p         {} urad ({} um at the gear's outer pitch circle)",
+        TE_URAD.of(s.transmission_error_peak_to_peak * 1e6),
+        TE_UM.of(s.transmission_error_peak_to_peak * gear_pitch_diameter / 2.0 * 1e3)
     );
     let _ = writeln!(
         m,
-        "backlash (outer pitch circle)   {:.4} .. {:.4} mm",
-        s.backlash_min, s.backlash_max
+        "backlash (outer pitch circle)   {} .. {} mm",
+        LENGTH_MM.of(s.backlash_min),
+        LENGTH_MM.of(s.backlash_max)
     );
     let _ = writeln!(
         m,
-        "normal backlash, min            {:.4} mm",
-        s.normal_backlash_min
+        "normal backlash, min            {} mm",
+        LENGTH_MM.of(s.normal_backlash_min)
     );
     let _ = writeln!(
         m,
-        "tip-root clearance, min         pinion tip {:.4} mm, gear tip {:.4} mm",
-        s.tip_root_clearance_min[0], s.tip_root_clearance_min[1]
+        "tip-root clearance, min         pinion tip {} mm, gear tip {} mm",
+        LENGTH_MM.of(s.tip_root_clearance_min[0]),
+        LENGTH_MM.of(s.tip_root_clearance_min[1])
     );
     let _ = writeln!(
         m,
-        "contact along the face          rows {:.2} .. {:.2} (0 toe, 1 heel)",
-        s.contact_lengthwise[0], s.contact_lengthwise[1]
+        "contact along the face          rows {} .. {} (0 toe, 1 heel)",
+        FRACTION.of(s.contact_lengthwise[0]),
+        FRACTION.of(s.contact_lengthwise[1])
     );
     if s.interference.is_empty() {
         let _ = writeln!(m, "interference                    none");
@@ -216,16 +220,16 @@ fn summary_text(r: &CheckReport, gear_pitch_diameter: &f64) -> String {
     for i in &s.interference {
         let _ = writeln!(
             m,
-            "INTERFERENCE: {} at pinion roll {:.4} deg, {} tooth {}, row {:.2}, point ({:.3}, {:.3}, {:.3}) mm, {:.4} mm deep; cause: {}",
+            "INTERFERENCE: {} at pinion roll {} deg, {} tooth {}, row {}, point ({}, {}, {}) mm, {} mm deep; cause: {}",
             i.surfaces,
-            i.pinion_roll.to_degrees(),
+            ANGLE_DEG.of(i.pinion_roll.to_degrees()),
             i.member,
             i.tooth,
-            i.t,
-            i.point[0],
-            i.point[1],
-            i.point[2],
-            i.depth,
+            FRACTION.of(i.t),
+            LENGTH_MM.of(i.point[0]),
+            LENGTH_MM.of(i.point[1]),
+            LENGTH_MM.of(i.point[2]),
+            LENGTH_MM.of(i.depth),
             i.cause
         );
     }

@@ -5,6 +5,11 @@
 use crate::design::stated::Trust;
 use crate::error::Error;
 use crate::spec::PairSpec;
+use crate::numfmt::{
+    Quantity, CYCLES, FACTOR, FORCE_LBF, FRACTION, FORCE_N, LENGTH_IN, LENGTH_MM, LIFE_H, POWER_KW, SAFETY, SPEED, SPEED_RPM,
+    STRESS_MPA, STRESS_PSI, TORQUE_NM,
+};
+use crate::stress::verdict::Verdict;
 use crate::stress::{rate, StressReport};
 use std::fmt::Write;
 use std::path::{Path, PathBuf};
@@ -16,8 +21,34 @@ pub fn json(r: &StressReport) -> String {
     s
 }
 
-fn opt(v: Option<f64>, digits: usize) -> String {
-    v.map_or_else(|| "not rated".to_string(), |x| format!("{x:.digits$}"))
+fn opt(v: Option<f64>, q: Quantity) -> String {
+    v.map_or_else(|| "not rated".to_string(), |x| q.show(x))
+}
+
+/// The verdict block: PASS/FAIL overall, then each check, governing first.
+fn verdict_text(s: &mut String, v: &Verdict) {
+    let overall = if v.pass { "PASS" } else { "FAIL" };
+    let _ = writeln!(s, "\n## Verdict: {overall}\n");
+    let _ = writeln!(
+        s,
+        "| check | member | safety | minimum | result | minimum from |\n|---|---|---|---|---|---|"
+    );
+    for c in &v.checks {
+        let _ = writeln!(
+            s,
+            "| {} {} | {} | {} | {} | {} | {} |",
+            c.standard,
+            c.mode,
+            c.member,
+            SAFETY.of(c.safety),
+            SAFETY.of(c.minimum),
+            if c.pass { "PASS" } else { "FAIL" },
+            c.minimum_source
+        );
+    }
+    for n in &v.not_rated {
+        let _ = writeln!(s, "| {n} | - | not rated | - | - | - |");
+    }
 }
 
 /// The human-readable table.
@@ -27,13 +58,13 @@ pub fn table(r: &StressReport) -> String {
     let _ = writeln!(s, "# {}: strength rating", r.name);
     let _ = writeln!(
         s,
-        "load: pinion {:.4} N*m at {:.2} rpm, gear {:.4} N*m at {:.2} rpm, {:.4} kW, life {} h",
-        l.torque_pinion_nm,
-        l.speed_pinion_rpm,
-        l.torque_gear_nm,
-        l.speed_gear_rpm,
-        l.power_kw,
-        l.life_h
+        "load: pinion {} N*m at {} rpm, gear {} N*m at {} rpm, {} kW, life {} h",
+        TORQUE_NM.of(l.torque_pinion_nm),
+        SPEED_RPM.of(l.speed_pinion_rpm),
+        TORQUE_NM.of(l.torque_gear_nm),
+        SPEED_RPM.of(l.speed_gear_rpm),
+        POWER_KW.of(l.power_kw),
+        LIFE_H.of(l.life_h)
     );
     for (m, who) in r.materials.iter().zip(["pinion", "gear"]) {
         let _ = writeln!(
@@ -47,50 +78,51 @@ pub fn table(r: &StressReport) -> String {
             m.sigma_flim_mpa
         );
     }
+    verdict_text(&mut s, &r.verdict);
     let i = &r.iso10300;
     let _ = writeln!(
         s,
-        "\n## ISO 10300:2014 method B1 (virtual cylindrical gears)\nFmt {:.2} N, vmt {:.3} m/s, cycles pinion {:.4e} gear {:.4e}; Kv {} (N = {:.3}, pinion resonance {:.0} rpm)\n",
-        i.tangential_force_n, i.mean_pitch_line_speed_m_s, i.load_cycles[0], i.load_cycles[1],
-        i.dynamic.range, i.dynamic.reference_speed, i.dynamic.resonance_speed_rpm
+        "\n## ISO 10300:2014 method B1 (virtual cylindrical gears)\nFmt {} N, vmt {} m/s, cycles pinion {} gear {}; Kv {} (N = {}, pinion resonance {} rpm)\n",
+        FORCE_N.of(i.tangential_force_n), SPEED.of(i.mean_pitch_line_speed_m_s), CYCLES.of(i.load_cycles[0]), CYCLES.of(i.load_cycles[1]),
+        i.dynamic.range, FACTOR.of(i.dynamic.reference_speed), SPEED_RPM.of(i.dynamic.resonance_speed_rpm)
     );
     let _ = writeln!(s, "| factor | pinion | gear | source |\n|---|---|---|---|");
     for f in &i.factors {
         let mark = if f.verified { "" } else { " (not verified)" };
         let _ = writeln!(
             s,
-            "| {} | {:.4} | {:.4} | {}{mark} |",
-            f.symbol, f.pinion, f.gear, f.source
+            "| {} | {} | {} | {}{mark} |",
+            f.symbol, FACTOR.of(f.pinion), FACTOR.of(f.gear), f.source
         );
     }
     let _ = writeln!(s, "\n| result | pinion | gear |\n|---|---|---|");
-    let row = |s: &mut String, name: &str, v: [f64; 2], d: usize| {
-        let _ = writeln!(s, "| {name} | {:.d$} | {:.d$} |", v[0], v[1]);
+    let row = |s: &mut String, name: &str, v: [f64; 2], q: Quantity| {
+        let _ = writeln!(s, "| {name} | {} | {} |", q.of(v[0]), q.of(v[1]));
     };
-    row(&mut s, "sigma_H0 (MPa)", [i.sigma_h0_mpa; 2], 1);
-    row(&mut s, "sigma_H (MPa)", i.sigma_h_mpa, 1);
-    row(&mut s, "sigma_HG limit (MPa)", i.sigma_hg_mpa, 1);
-    row(&mut s, "sigma_HP = HG/SHmin (MPa)", i.sigma_hp_mpa, 1);
-    row(&mut s, "SH", i.safety_pitting, 3);
-    row(&mut s, "sigma_F0 (MPa)", i.sigma_f0_mpa, 1);
-    row(&mut s, "sigma_F (MPa)", i.sigma_f_mpa, 1);
-    row(&mut s, "sigma_FG limit (MPa)", i.sigma_fg_mpa, 1);
-    row(&mut s, "sigma_FP = FG/SFmin (MPa)", i.sigma_fp_mpa, 1);
-    row(&mut s, "SF", i.safety_bending, 3);
+    row(&mut s, "sigma_H0 (MPa)", [i.sigma_h0_mpa; 2], STRESS_MPA);
+    row(&mut s, "sigma_H (MPa)", i.sigma_h_mpa, STRESS_MPA);
+    row(&mut s, "sigma_HG limit (MPa)", i.sigma_hg_mpa, STRESS_MPA);
+    row(&mut s, "sigma_HP = HG/SHmin (MPa)", i.sigma_hp_mpa, STRESS_MPA);
+    row(&mut s, "SH", i.safety_pitting, SAFETY);
+    row(&mut s, "sigma_F0 (MPa)", i.sigma_f0_mpa, STRESS_MPA);
+    row(&mut s, "sigma_F (MPa)", i.sigma_f_mpa, STRESS_MPA);
+    row(&mut s, "sigma_FG limit (MPa)", i.sigma_fg_mpa, STRESS_MPA);
+    row(&mut s, "sigma_FP = FG/SFmin (MPa)", i.sigma_fp_mpa, STRESS_MPA);
+    row(&mut s, "SF", i.safety_bending, SAFETY);
 
     let a = &r.agma2003;
     let _ = writeln!(
         s,
-        "\n## AGMA 2003 (US units)\nWt {:.2} lbf, vt {:.1} ft/min (Kv range to {:.0}), Pd {:.4} 1/in, F {:.4} in, d_P {:.4} in\n",
-        a.transmitted_load_lbf, a.pitch_line_velocity_ft_min, a.max_pitch_line_velocity_ft_min,
-        a.diametral_pitch_per_in, a.face_width_in, a.pitch_diameter_in
+        "\n## AGMA 2003 (US units)\nWt {} lbf, vt {} ft/min (Kv range to {}), Pd {} 1/in, F {} in, d_P {} in\n",
+        FORCE_LBF.of(a.transmitted_load_lbf), SPEED.of(a.pitch_line_velocity_ft_min), SPEED.of(a.max_pitch_line_velocity_ft_min),
+        FACTOR.of(a.diametral_pitch_per_in), LENGTH_IN.of(a.face_width_in), LENGTH_IN.of(a.pitch_diameter_in)
     );
     let _ = writeln!(s, "| factor | pinion | gear | source |\n|---|---|---|---|");
     let num = |x: f64| {
         if x.is_nan() {
             "not given".to_string()
         } else {
-            format!("{x:.4}")
+            FACTOR.show(x)
         }
     };
     for f in &a.factors {
@@ -107,13 +139,13 @@ pub fn table(r: &StressReport) -> String {
         (Some(g), used) => {
             let _ = writeln!(
                 s,
-                "\nI used: {used}; computed (AGMA 2003 annex C) I {:.4}: eps_alpha {:.4}, Z_i {:.4}, eps_NI {:.4}, rho_yo {:.4} mm, g_c {:.4} mm",
-                g.i, g.contact_ratio, g.inertia_factor, g.load_sharing_ratio,
-                g.relative_curvature_radius_mm, g.contact_line_length_mm
+                "\nI (pitting geometry factor): the {used} value is used; computed by AGMA 2003 annex C: I {} (eps_alpha {}, Z_i {}, eps_NI {}, rho_yo {} mm, g_c {} mm)",
+                FACTOR.of(g.i), FACTOR.of(g.contact_ratio), FACTOR.of(g.inertia_factor), FACTOR.of(g.load_sharing_ratio),
+                LENGTH_MM.of(g.relative_curvature_radius_mm), LENGTH_MM.of(g.contact_line_length_mm)
             );
         }
         (None, used) => {
-            let _ = writeln!(s, "\nI used: {used}; not computed (see the warnings)");
+            let _ = writeln!(s, "\nI (pitting geometry factor): {used} used; not computed (see the warnings)");
         }
     }
     let [ju1, ju2] = a.geometry_j_used;
@@ -122,18 +154,18 @@ pub fn table(r: &StressReport) -> String {
             for (name, used, g) in [("pinion", ju1, &g[0]), ("gear", ju2, &g[1])] {
                 let _ = writeln!(
                     s,
-                    "J ({name}) used: {used}; computed (AGMA 2003 annex C) J {:.4}: Y {:.4}, Y_f {:.4}, Y_K {:.4}, eps_NJ {:.4}, Y_i {:.4}, s_N {:.4} mm, h_N {:.4} mm, r_mf {:.4} mm, tool edge radius {:.4} mm, r_myo/r_mpt {:.4}, b' {:.4} mm",
-                    g.j, g.tooth_form_factor, g.stress_correction_factor,
-                    g.form_factor_with_concentration, g.load_sharing_ratio, g.inertia_factor,
-                    g.critical_half_thickness_mm, g.load_height_mm, g.fillet_radius_mm,
-                    g.tool_edge_radius_mm, g.load_radius_ratio, g.effective_face_width_mm
+                    "J ({name}, bending geometry factor): the {used} value is used; computed by AGMA 2003 annex C: J {} (Y {}, Y_f {}, Y_K {}, eps_NJ {}, Y_i {}, s_N {} mm, h_N {} mm, r_mf {} mm, tool edge radius {} mm, r_myo/r_mpt {}, b' {} mm)",
+                    FACTOR.of(g.j), FACTOR.of(g.tooth_form_factor), FACTOR.of(g.stress_correction_factor),
+                    FACTOR.of(g.form_factor_with_concentration), FACTOR.of(g.load_sharing_ratio), FACTOR.of(g.inertia_factor),
+                    LENGTH_MM.of(g.critical_half_thickness_mm), LENGTH_MM.of(g.load_height_mm), LENGTH_MM.of(g.fillet_radius_mm),
+                    LENGTH_MM.of(g.tool_edge_radius_mm), FACTOR.of(g.load_radius_ratio), LENGTH_MM.of(g.effective_face_width_mm)
                 );
             }
         }
         None => {
             let _ = writeln!(
                 s,
-                "J used: pinion {ju1}, gear {ju2}; not computed (see the warnings)"
+                "J (bending geometry factor): pinion {ju1}, gear {ju2} used; not computed (see the warnings)"
             );
         }
     }
@@ -141,24 +173,24 @@ pub fn table(r: &StressReport) -> String {
     let _ = writeln!(
         s,
         "| s_c (psi) | {} | {} |",
-        opt(a.contact_stress_psi, 0),
-        opt(a.contact_stress_psi, 0)
+        opt(a.contact_stress_psi, STRESS_PSI),
+        opt(a.contact_stress_psi, STRESS_PSI)
     );
-    let pair = |s: &mut String, name: &str, v: [Option<f64>; 2], d: usize| {
-        let _ = writeln!(s, "| {name} | {} | {} |", opt(v[0], d), opt(v[1], d));
+    let pair = |s: &mut String, name: &str, v: [Option<f64>; 2], q: Quantity| {
+        let _ = writeln!(s, "| {name} | {} | {} |", opt(v[0], q), opt(v[1], q));
     };
-    pair(&mut s, "s_wc (psi)", a.permissible_contact_psi, 0);
-    pair(&mut s, "S_H", a.safety_pitting, 3);
-    pair(&mut s, "s_t (psi)", a.bending_stress_psi, 0);
-    pair(&mut s, "s_wt (psi)", a.permissible_bending_psi, 0);
-    pair(&mut s, "S_F", a.safety_bending, 3);
+    pair(&mut s, "s_wc (psi)", a.permissible_contact_psi, STRESS_PSI);
+    pair(&mut s, "S_H", a.safety_pitting, SAFETY);
+    pair(&mut s, "s_t (psi)", a.bending_stress_psi, STRESS_PSI);
+    pair(&mut s, "s_wt (psi)", a.permissible_bending_psi, STRESS_PSI);
+    pair(&mut s, "S_F", a.safety_bending, SAFETY);
 
     let h = &r.hertz;
     let _ = writeln!(
         s,
-        "\n## Hertz on the exact flanks (pitch cone, toe to heel)\nE* {:.1} MPa, Fn {:.2} N; virtual spur p0 {:.1} MPa, exact uniform-load p0 at Rm {:.1} MPa, load proportional to R: p0 {:.1} MPa all along\n",
-        h.contact_modulus_mpa, h.normal_force_n, h.virtual_spur_peak_pressure_mpa,
-        h.mean_peak_pressure_uniform_mpa, h.peak_pressure_proportional_mpa
+        "\n## Hertz on the exact flanks (pitch cone, toe to heel)\nE* {} MPa, Fn {} N; virtual spur p0 {} MPa, exact uniform-load p0 at Rm {} MPa, load proportional to R: p0 {} MPa all along\n",
+        STRESS_MPA.of(h.contact_modulus_mpa), FORCE_N.of(h.normal_force_n), STRESS_MPA.of(h.virtual_spur_peak_pressure_mpa),
+        STRESS_MPA.of(h.mean_peak_pressure_uniform_mpa), STRESS_MPA.of(h.peak_pressure_proportional_mpa)
     );
     let _ = writeln!(
         s,
@@ -167,17 +199,17 @@ pub fn table(r: &StressReport) -> String {
     for st in &h.stations {
         let _ = writeln!(
             s,
-            "| {:.3} | {:.3} | {:.3} | {:.3} | {:.3} | {:.2} | {:.1} | {:.4} | {:.2} | {:.1} |",
-            st.fraction,
-            st.cone_distance_mm,
-            st.radius_pinion_mm,
-            st.radius_gear_mm,
-            st.relative_radius_mm,
-            st.line_load_proportional_n_mm,
-            st.peak_pressure_proportional_mpa,
-            st.half_width_proportional_mm,
-            st.line_load_uniform_n_mm,
-            st.peak_pressure_uniform_mpa
+            "| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |",
+            FRACTION.of(st.fraction),
+            LENGTH_MM.of(st.cone_distance_mm),
+            LENGTH_MM.of(st.radius_pinion_mm),
+            LENGTH_MM.of(st.radius_gear_mm),
+            LENGTH_MM.of(st.relative_radius_mm),
+            FORCE_N.of(st.line_load_proportional_n_mm),
+            STRESS_MPA.of(st.peak_pressure_proportional_mpa),
+            LENGTH_MM.of(st.half_width_proportional_mm),
+            FORCE_N.of(st.line_load_uniform_n_mm),
+            STRESS_MPA.of(st.peak_pressure_uniform_mpa)
         );
     }
     if !r.warnings.is_empty() {

@@ -17,6 +17,7 @@
 //! Positive H, G and shaft angle error open the mesh (more backlash).
 
 use crate::geom::V3;
+use crate::numfmt::{ANGLE_DEG, LENGTH_MM};
 use nalgebra::{Rotation3, Vector3};
 use serde::Serialize;
 
@@ -40,18 +41,18 @@ impl Mounting {
     pub fn active(&self) -> Vec<(&'static str, String)> {
         let mut v = vec![];
         if self.offset != 0.0 {
-            v.push(("offset", format!("{} mm", self.offset)));
+            v.push(("offset", format!("{} mm", LENGTH_MM.of(self.offset))));
         }
         if self.pinion_axial != 0.0 {
-            v.push(("pinion_axial", format!("{} mm", self.pinion_axial)));
+            v.push(("pinion_axial", format!("{} mm", LENGTH_MM.of(self.pinion_axial))));
         }
         if self.gear_axial != 0.0 {
-            v.push(("gear_axial", format!("{} mm", self.gear_axial)));
+            v.push(("gear_axial", format!("{} mm", LENGTH_MM.of(self.gear_axial))));
         }
         if self.shaft_angle_error != 0.0 {
             v.push((
                 "shaft_angle_error",
-                format!("{} deg", self.shaft_angle_error.to_degrees()),
+                format!("{} deg", ANGLE_DEG.of(self.shaft_angle_error.to_degrees())),
             ));
         }
         v

@@ -2,9 +2,10 @@
 //! contact path drawn on the pinion flank's developed outline.
 
 use super::check::CheckReport;
-use crate::drawing::chart::{range_of, Bound, Chart};
+use crate::drawing::chart::{level_below, range_of, Bound, Chart};
 use crate::drawing::svg::{Svg, P};
 use crate::model::GearModel;
+use crate::numfmt::TE_URAD;
 
 const W: f64 = 720.0;
 const H: f64 = 420.0;
@@ -13,16 +14,15 @@ const MARGIN: [f64; 4] = [80.0, 30.0, 40.0, 60.0]; // left, right, top, bottom
 /// Transmission error (urad of gear rotation, less its mean) against pinion roll (deg).
 pub fn transmission_error_svg(r: &CheckReport, title: &str) -> String {
     let mean = r.summary.transmission_error_mean;
-    let pts: Vec<(f64, f64)> = r
+    let xs: Vec<f64> = r.steps.iter().map(|s| s.pinion_roll.to_degrees()).collect();
+    let mut ys: Vec<f64> = r
         .steps
         .iter()
-        .map(|s| {
-            (
-                s.pinion_roll.to_degrees(),
-                (s.transmission_error - mean) * 1e6,
-            )
-        })
+        .map(|s| (s.transmission_error - mean) * 1e6)
         .collect();
+    // An exact pair's TE is rounding noise (1e-16 rad): drawn flat, not scaled up.
+    let flat = level_below(&mut ys, TE_URAD, "urad");
+    let pts: Vec<(f64, f64)> = xs.into_iter().zip(ys).collect();
     let x = [0.0, pts.last().map_or(1.0, |p| p.0)];
     let y = range_of(pts.iter().map(|p| p.1), Bound::Free, 0.1);
     let frame = Chart::new([W, H], MARGIN, x, y);
@@ -33,16 +33,13 @@ pub fn transmission_error_svg(r: &CheckReport, title: &str) -> String {
         "transmission error - mean, urad (gear)",
     );
     frame.line(&mut svg, pts.iter().copied(), "curve");
-    svg.text(
-        [W / 2.0, 24.0],
-        0.0,
-        &format!(
-            "{title}: peak to peak {:.4} urad",
-            r.summary.transmission_error_peak_to_peak * 1e6
-        ),
-        None,
-        "middle",
-    );
+    let what = flat.unwrap_or_else(|| {
+        format!(
+            "peak to peak {} urad",
+            TE_URAD.show(r.summary.transmission_error_peak_to_peak * 1e6)
+        )
+    });
+    svg.text([W / 2.0, 24.0], 0.0, &format!("{title}: {what}"), None, "middle");
     svg.finish(&format!("{title} transmission error"))
 }
 

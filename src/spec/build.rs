@@ -104,6 +104,7 @@ impl Draft {
             load: LoadSpec::defaults(),
             pinion_material: MaterialSpec::defaults(),
             gear_material: MaterialSpec::defaults(),
+            given: vec![],
         };
         Draft {
             spec,
@@ -175,6 +176,12 @@ impl Builder {
                 Fallback::Text(text) => apply(&mut self.draft, key, &Raw::Cell(text))?,
             }
         }
+        self.draft.spec.given = KEYS
+            .iter()
+            .zip(&self.given)
+            .filter(|(_, g)| **g == Given::Value)
+            .map(|(k, _)| k.name)
+            .collect();
         let given = &self.given;
         let was_given =
             |name: &str| keys::find(name).is_some_and(|(index, _)| given[index] == Given::Value);

@@ -36,6 +36,19 @@ pub struct PairSpec {
     /// JSON when untouched, so specs hash as before.
     #[serde(skip_serializing_if = "FeSpec::is_default")]
     pub fe: FeSpec,
+    /// The keys the input gave a value (dotted names, in key-table order),
+    /// so a report can say where a value came from (the file or the
+    /// default) and a job can name a key it does not read. Not serialised:
+    /// the spec's JSON (and its hash) is about values only.
+    #[serde(skip)]
+    pub given: Vec<&'static str>,
+}
+
+impl PairSpec {
+    /// Whether the input gave `key` (a dotted name) a value.
+    pub fn gave(&self, key: &str) -> bool {
+        self.given.contains(&key)
+    }
 }
 
 /// Settings of the finite-element contact analysis (`[fe]`).

@@ -319,8 +319,8 @@ pub fn rate(
         both("C_R", cr, "C_R = sqrt(K_R) (Shigley eq. 15-20)"),
         each("s_ac (psi)", sac.map(|x| x.unwrap_or(f64::NAN)), "material (src/stress/materials.rs or *.agma_sac)"),
         each("s_at (psi)", sat.map(|x| x.unwrap_or(f64::NAN)), "material (src/stress/materials.rs or *.agma_sat)"),
-        both("S_H", sh, "given (load.min_safety_pitting)"),
-        both("S_F", sf, "given (load.min_safety_bending)"),
+        both("S_H", sh, "load.min_safety_pitting (the verdict says whether from the file or the default)"),
+        both("S_F", sf, "load.min_safety_bending (the verdict says whether from the file or the default)"),
     ];
     AgmaRating {
         transmitted_load_lbf: wt,

@@ -14,6 +14,7 @@ pub mod agma_geometry;
 pub mod hertz;
 pub mod iso10300;
 pub mod materials;
+pub mod verdict;
 
 use crate::design::stated::{design_spec, Trust};
 use crate::error::Error;
@@ -54,6 +55,9 @@ pub struct StressReport {
     pub agma2003: agma2003::AgmaRating,
     /// Hertz on the exact flanks, toe to heel.
     pub hertz: hertz::FaceContact,
+    /// PASS or FAIL: every check's safety factor against its minimum,
+    /// the governing one first.
+    pub verdict: verdict::Verdict,
     /// Warnings: the design's and the rating's (ranges left, unverified factors).
     pub warnings: Vec<String>,
 }
@@ -137,6 +141,7 @@ pub fn rate(spec: &PairSpec, trust: Trust) -> Result<StressReport, Error> {
             "plastic member: ISO 10300 / AGMA 2003 are for metals; use VDI 2736 for the rating, these numbers are indicative".into(),
         );
     }
+    let verdict = rating_verdict(spec, &iso, &agma);
     Ok(StressReport {
         name: spec.name.clone(),
         load: LoadSummary {
@@ -152,8 +157,59 @@ pub fn rate(spec: &PairSpec, trust: Trust) -> Result<StressReport, Error> {
         iso10300: iso,
         agma2003: agma,
         hertz,
+        verdict,
         warnings,
     })
+}
+
+/// Where a minimum safety factor came from: the file, or the key's default.
+fn minimum_source(spec: &PairSpec, key: &str) -> String {
+    if spec.gave(key) {
+        format!("{key} in the file")
+    } else {
+        format!("{key} not in the file: its default")
+    }
+}
+
+/// The four checks (ISO and AGMA, pitting and root) against the file's minimums.
+fn rating_verdict(
+    spec: &PairSpec,
+    iso: &iso10300::IsoRating,
+    agma: &agma2003::AgmaRating,
+) -> verdict::Verdict {
+    let (pit, root) = ("load.min_safety_pitting", "load.min_safety_bending");
+    let (pit_src, root_src) = (minimum_source(spec, pit), minimum_source(spec, root));
+    let (sh, sf) = (spec.load.min_safety_pitting, spec.load.min_safety_bending);
+    verdict::verdict(&[
+        verdict::Input {
+            mode: "pitting",
+            standard: "ISO 10300 method B1",
+            safety: iso.safety_pitting.map(Some),
+            minimum: sh,
+            minimum_source: &pit_src,
+        },
+        verdict::Input {
+            mode: "tooth root",
+            standard: "ISO 10300 method B1",
+            safety: iso.safety_bending.map(Some),
+            minimum: sf,
+            minimum_source: &root_src,
+        },
+        verdict::Input {
+            mode: "pitting",
+            standard: "AGMA 2003",
+            safety: agma.safety_pitting,
+            minimum: sh,
+            minimum_source: &pit_src,
+        },
+        verdict::Input {
+            mode: "bending",
+            standard: "AGMA 2003",
+            safety: agma.safety_bending,
+            minimum: sf,
+            minimum_source: &root_src,
+        },
+    ])
 }
 
 #[cfg(test)]

@@ -373,3 +373,55 @@ fn agma_j_computed_unless_given() {
     let ratio = a.bending_stress_psi[0].unwrap() / given.bending_stress_psi[0].unwrap();
     assert!(near(ratio, 0.216 / j, 1e-12));
 }
+
+/// Seed 000's miter pair at 100 N*m (issue 28): S_H 0.712 against the
+/// default SHmin 1.0, S_F 0.902 and AGMA S_F 0.570 against the default
+/// SFmin 1.3: the verdict is FAIL, governed by AGMA bending (0.570 / 1.3 is
+/// the smallest margin), and says the minimums are the keys' defaults.
+#[test]
+fn seed000_verdict_fails_pitting_and_bending() {
+    let r = rate(&template("seed000_miter_stress.toml"), Trust::Primary).unwrap();
+    let v = &r.verdict;
+    assert!(!v.pass);
+    let find = |standard: &str, mode: &str| {
+        v.checks
+            .iter()
+            .find(|c| c.standard.starts_with(standard) && c.mode == mode)
+            .unwrap()
+    };
+    for (standard, mode, safety, minimum) in [
+        ("ISO", "pitting", 0.712, 1.0),
+        ("ISO", "tooth root", 0.902, 1.3),
+        ("AGMA", "bending", 0.570, 1.3),
+    ] {
+        let c = find(standard, mode);
+        assert!(near(c.safety, safety, 1e-3), "{standard} {mode}: {}", c.safety);
+        assert_eq!(c.minimum, minimum);
+        assert!(!c.pass, "{standard} {mode}");
+        assert!(c.minimum_source.contains("default"), "{}", c.minimum_source);
+    }
+    assert_eq!((v.checks[0].standard, v.checks[0].mode), ("AGMA 2003", "bending"));
+    let text = crate::jobs::stress::table(&r);
+    assert!(text.contains("## Verdict: FAIL"), "{text}");
+    assert!(text.contains("life 20000 h"), "{text}");
+    assert!(!text.contains("(not verified) (not verified)") && !text.contains("not verified (not verified)"));
+}
+
+/// The same pair at a tenth of the torque passes every check (root
+/// stress falls about with the load, contact stress with its square root,
+/// both well clear of the minimums); with SHmin given in the file the
+/// source says so.
+#[test]
+fn seed000_at_a_tenth_of_the_torque_passes() {
+    let mut spec = template("seed000_miter_stress.toml");
+    spec.load.torque_gear = Some(10.0);
+    spec.load.min_safety_pitting = 1.2;
+    spec.given.push("load.min_safety_pitting");
+    let r = rate(&spec, Trust::Primary).unwrap();
+    assert!(r.verdict.pass, "{:?}", r.verdict);
+    assert!(r.verdict.checks.iter().all(|c| c.pass && c.safety > c.minimum));
+    assert_eq!(r.verdict.checks.len(), 4);
+    let pit = r.verdict.checks.iter().find(|c| c.mode == "pitting").unwrap();
+    assert_eq!(pit.minimum_source, "load.min_safety_pitting in the file");
+    assert!(crate::jobs::stress::table(&r).contains("## Verdict: PASS"));
+}

@@ -45,6 +45,12 @@ pub struct Analysis {
     pub surfaces: Vec<Surface>,
     /// The objectives' metrics, goals and weights.
     pub objectives: Vec<(Metric, Goal, f64)>,
+    /// Objectives left out of the weighted optimum (weight 0 in its score),
+    /// each with why: its fit does not predict (predicted R^2 below
+    /// [`MIN_PREDICTED_R2`]) or its range over the grid is below the
+    /// metric's resolution. Empty in summaries written before it existed.
+    #[serde(default)]
+    pub left_out: Vec<(Metric, String)>,
     /// Best grid point.
     pub grid_optimum: Option<Optimum>,
     /// Best point of the fitted surfaces (fine grid over the parameter box).
@@ -84,6 +90,40 @@ fn complete<'a>(lines: &'a [PointLine], cols: &[usize]) -> Vec<(&'a PointLine, V
             v.map(|v| (l, v))
         })
         .collect()
+}
+
+/// An objective whose fit's predicted R^2 (leave-one-out) is below this
+/// is left out of the optimum: its surface predicts new points worse than
+/// half as well as their mean would, so optimising it chases noise.
+pub const MIN_PREDICTED_R2: f64 = 0.5;
+
+/// Why objective `metric` should not steer the optimum, if it should not:
+/// its range over the points `values` below its resolution, or its fit's
+/// predicted R^2 below [`MIN_PREDICTED_R2`] (or none computable).
+fn leave_out(metric: Metric, values: &[f64], fit: Option<&Fit>) -> Option<String> {
+    let lo = values.iter().copied().fold(f64::INFINITY, f64::min);
+    let hi = values.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+    let unit = metric.unit();
+    if values.is_empty() || hi - lo < metric.resolution() {
+        return Some(format!(
+            "{}: its range over the grid ({:e} {unit}) is below its resolution ({:e} {unit}), so it is constant as far as the sweep can tell",
+            metric.name(),
+            (hi - lo).max(0.0),
+            metric.resolution()
+        ));
+    }
+    match fit.and_then(|f| f.r_squared_prediction) {
+        Some(q) if q >= MIN_PREDICTED_R2 => None,
+        Some(q) => Some(format!(
+            "{}: its surface's predicted R^2 is {} (below {MIN_PREDICTED_R2}), so it predicts new points no better than noise",
+            metric.name(),
+            crate::numfmt::RATIO.show(q)
+        )),
+        None => Some(format!(
+            "{}: its surface has no predicted R^2 (no fit, or as many terms as points)",
+            metric.name()
+        )),
+    }
 }
 
 /// Points per axis of the surface search: 1001, 101 or 31 for 1, 2, 3 variables.
@@ -131,11 +171,32 @@ pub fn analyse(config: &SweepConfig, lines: &[PointLine]) -> Analysis {
         .map(|o| column(config, o.metric))
         .collect();
     let goals: Vec<Goal> = config.objectives.iter().map(|o| o.goal).collect();
-    let weights: Vec<f64> = config.objectives.iter().map(|o| o.weight).collect();
     let done = complete(lines, &obj_cols);
+    let fit_of = |m: Metric| {
+        surfaces
+            .iter()
+            .find(|s| s.metric == m)
+            .and_then(|s| s.fit.as_ref())
+    };
+    let mut left_out = vec![];
+    let weights: Vec<f64> = config
+        .objectives
+        .iter()
+        .enumerate()
+        .map(|(k, o)| {
+            let values: Vec<f64> = done.iter().map(|(_, v)| v[k]).collect();
+            match leave_out(o.metric, &values, fit_of(o.metric)) {
+                Some(why) => {
+                    left_out.push((o.metric, why));
+                    0.0
+                }
+                None => o.weight,
+            }
+        })
+        .collect();
     let (mut grid_optimum, mut surface_optimum) = (None, None);
     let n_fine = fine_grid(vars);
-    if !done.is_empty() && !obj_cols.is_empty() {
+    if !done.is_empty() && weights.iter().any(|&w| w > 0.0) {
         let rows: Vec<Vec<f64>> = done.iter().map(|(_, v)| v.clone()).collect();
         let scorer = Scorer::new(&rows, &goals, &weights);
         let best = done
@@ -148,14 +209,15 @@ pub fn analyse(config: &SweepConfig, lines: &[PointLine]) -> Analysis {
             objectives: v.clone(),
             score: s,
         });
-        let fits: Option<Vec<&Fit>> = config
+        // A left-out objective (weight 0) needs no surface: it is not scored.
+        let fits: Option<Vec<Option<&Fit>>> = config
             .objectives
             .iter()
-            .map(|o| {
-                surfaces
-                    .iter()
-                    .find(|s| s.metric == o.metric)
-                    .and_then(|s| s.fit.as_ref())
+            .zip(&weights)
+            .map(|(o, &w)| match fit_of(o.metric) {
+                Some(f) => Some(Some(f)),
+                None if w == 0.0 => Some(None),
+                None => None,
             })
             .collect();
         if let Some(fits) = fits {
@@ -171,7 +233,10 @@ pub fn analyse(config: &SweepConfig, lines: &[PointLine]) -> Analysis {
                     x[d] = ranges[d][0]
                         + (ranges[d][1] - ranges[d][0]) * i as f64 / (n_fine - 1) as f64;
                 }
-                let v: Vec<f64> = fits.iter().map(|f| f.predict(&x)).collect();
+                let v: Vec<f64> = fits
+                    .iter()
+                    .map(|f| f.map_or(f64::NAN, |f| f.predict(&x)))
+                    .collect();
                 let s = scorer.score(&v);
                 if best.as_ref().is_none_or(|b| s < b.score) {
                     best = Some(Optimum {
@@ -202,6 +267,7 @@ pub fn analyse(config: &SweepConfig, lines: &[PointLine]) -> Analysis {
             .iter()
             .map(|o| (o.metric, o.goal, o.weight))
             .collect(),
+        left_out,
         grid_optimum,
         surface_optimum,
         surface_grid: n_fine,

@@ -133,6 +133,23 @@ impl Metric {
         }
     }
 
+    /// The smallest difference of this metric its analysis tells from
+    /// noise, in [`Metric::unit`]: a metric whose range over the grid is
+    /// below it is constant as far as the sweep can tell. TE: 1 nrad
+    /// (`numfmt::TE_URAD`, the check's solve tolerance is ~1e-12 rad) in
+    /// deg; the rest as `numfmt` shows their quantities.
+    pub fn resolution(self) -> f64 {
+        match self {
+            Metric::TransmissionError => (crate::numfmt::TE_URAD.resolution * 1e-6).to_degrees(),
+            Metric::ContactRatio => crate::numfmt::RATIO.resolution,
+            Metric::MeshingDuration => 1e-9,
+            Metric::ContactForce | Metric::MeanContactForce => crate::numfmt::FORCE_N.resolution,
+            Metric::ContactStress | Metric::HertzPressure => crate::numfmt::STRESS_MPA.resolution,
+            Metric::Mass => 1e-6,
+            Metric::MeanGearSpeed | Metric::GearSpeedRipple => 1e-6,
+        }
+    }
+
     /// The direction that is better when no objective says otherwise (seed 002).
     pub fn default_goal(self) -> Goal {
         match self {

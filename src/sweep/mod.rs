@@ -126,6 +126,8 @@ pub fn run_sweep(o: &SweepOptions) -> Result<String, Error> {
         .map(|(line, json)| (format!("points/{:04}.json", line.point), json))
         .collect();
     let failed = summary.counts.error;
+    let points = files.len();
+    let mut warnings = vec![];
     let written = match o.shard {
         Some(s) => {
             files.push((
@@ -139,9 +141,12 @@ pub fn run_sweep(o: &SweepOptions) -> Result<String, Error> {
             vec![dir.join(&files[files.len() - 1].0)]
         }
         None => {
-            files.extend(output::final_files(&summary));
+            let (finals, notes) = output::final_files(&summary);
+            warnings = notes;
+            let names: Vec<PathBuf> = finals.iter().map(|(n, _)| dir.join(n)).collect();
+            files.extend(finals);
             crate::export::folder::write_folder(&dir, &files)?;
-            vec![dir.join("summary.json"), dir.join("report.md")]
+            names
         }
     };
     let mut msg = format!(
@@ -153,6 +158,15 @@ pub fn run_sweep(o: &SweepOptions) -> Result<String, Error> {
         failed,
         started.elapsed().as_secs_f64()
     );
+    for w in &warnings {
+        msg.push_str(&format!("warning: {w}\n"));
+    }
+    if points > 0 {
+        msg.push_str(&format!(
+            "wrote {} ({points} point files)\n",
+            dir.join("points").display()
+        ));
+    }
     for p in written {
         msg.push_str(&format!("wrote {}\n", p.display()));
     }
@@ -392,7 +406,11 @@ pub fn merge(inputs: &[PathBuf], out: Option<&Path>) -> Result<String, Error> {
         merged.counts.ok,
         merged.counts.error
     );
-    for (name, bytes) in output::final_files(&merged) {
+    let (finals, warnings) = output::final_files(&merged);
+    for w in &warnings {
+        msg.push_str(&format!("warning: {w}\n"));
+    }
+    for (name, bytes) in finals {
         let path = dir.join(&name);
         crate::export::write_atomic(&path, &bytes).map_err(io(&path))?;
         msg.push_str(&format!("wrote {}\n", path.display()));

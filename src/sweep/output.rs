@@ -148,8 +148,15 @@ fn g(v: f64) -> String {
 }
 
 /// summary.json/csv, surfaces.json, the plots and report.md of a complete sweep.
-pub fn final_files(s: &SweepSummary) -> Vec<(String, Vec<u8>)> {
+/// The files of a finished sweep, and its warnings (an objective left out
+/// of the optimum, naming it and why).
+pub fn final_files(s: &SweepSummary) -> (Vec<(String, Vec<u8>)>, Vec<String>) {
     let a = analyse(&s.config, &s.points);
+    let warnings = a
+        .left_out
+        .iter()
+        .map(|(_, why)| format!("objective left out of the weighted optimum: {why}"))
+        .collect();
     let mut files = vec![
         ("summary.json".to_string(), s.json().into_bytes()),
         ("summary.csv".to_string(), s.csv().into_bytes()),
@@ -161,7 +168,7 @@ pub fn final_files(s: &SweepSummary) -> Vec<(String, Vec<u8>)> {
     let report = report(s, &a, &plots);
     files.extend(plots);
     files.push(("report.md".into(), report.into_bytes()));
-    files
+    (files, warnings)
 }
 
 fn label(s: &SweepSummary, k: usize) -> String {
@@ -440,7 +447,10 @@ fn report(s: &SweepSummary, a: &Analysis, plots: &[(String, Vec<u8>)]) -> String
         .iter()
         .map(|(m, goal, w)| format!("{:?} {} (weight {w})", goal, m.name()).to_lowercase())
         .collect();
-    let _ = writeln!(r, "Objectives: {}. Score = sum w n / sum w with each metric normalised to [0, 1] over the grid's points (n = 1 - n for a maximised one); 0 is best.\n", obj.join(", "));
+    let _ = writeln!(r, "Objectives: {}. Score = sum w n / sum w over the objectives kept, with each metric normalised to [0, 1] over the grid's points (a surface's prediction beyond them counts as their end; n = 1 - n for a maximised one): 0 is best, 1 worst.\n", obj.join(", "));
+    for (_, why) in &a.left_out {
+        let _ = writeln!(r, "Left out of the optimum (weight 0): {why}.\n");
+    }
     let _ = writeln!(
         r,
         "| search | point | parameters | objectives | score |\n|---|---|---|---|---|"
@@ -458,11 +468,11 @@ fn report(s: &SweepSummary, a: &Analysis, plots: &[(String, Vec<u8>)]) -> String
                 let m: Vec<String> = o.objectives.iter().map(|v| g(*v)).collect();
                 let _ = writeln!(
                     r,
-                    "| {what} | {} | {} | {} | {:.4} |",
+                    "| {what} | {} | {} | {} | {} |",
                     o.point.map_or("-".into(), |p| p.to_string()),
                     v.join(", "),
                     m.join(", "),
-                    o.score
+                    crate::numfmt::FRACTION.show(o.score)
                 );
             }
             None => {

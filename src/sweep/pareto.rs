@@ -30,7 +30,9 @@ pub fn front(values: &[Vec<f64>], goals: &[Goal]) -> Vec<usize> {
 }
 
 /// Min-max normalisation of each objective over the grid: n = (v - lo) /
-/// (hi - lo) (0 when hi - lo is at rounding level, below 1e-12 (1 + |v|max)), turned to 1 - n for a maximised metric, and
+/// (hi - lo) (0 when hi - lo is at rounding level, below 1e-12 (1 + |v|max)),
+/// clamped to [0, 1] (a surface's prediction beyond the grid's range counts
+/// as its end), turned to 1 - n for a maximised metric, and
 /// the weighted mean sum w n / sum w: 0 is best in every objective at once.
 #[derive(Debug, Clone)]
 pub struct Scorer {
@@ -59,11 +61,17 @@ impl Scorer {
         let mut total = 0.0;
         let mut weights = 0.0;
         for (x, ([lo, hi], goal, w)) in v.iter().zip(&self.terms) {
+            if *w == 0.0 {
+                // Left out of the optimum: its value (maybe NaN) is not scored.
+                continue;
+            }
             // A spread at rounding level (e.g. the TE of error-free flanks,
             // ~1e-13 deg) is no information: the metric counts as constant.
             let spread = hi - lo;
+            // A surface's prediction may leave the grid's range: it counts
+            // as the range's end, so every score stays on [0, 1].
             let n = if spread > 1e-12 * (1.0 + hi.abs().max(lo.abs())) {
-                (x - lo) / spread
+                ((x - lo) / spread).clamp(0.0, 1.0)
             } else {
                 0.0
             };

@@ -341,7 +341,7 @@ pub fn rate_input(input: &RatingInput) -> IsoRating {
         both("ZR", zr, "(3 / Rz10)^C_ZR, Rz10 = Rz (10/rho_rel)^(1/3) (ISO 10300-2 eq. 58, 59)", true),
         both("ZW", zw, "work hardening factor 1 (no soft gear against a hardened, ground pinion)", true),
         both("ZX", zx, "size factor 1 (ISO 10300-2 6.5.2)", true),
-        both("ZK", ZK, "bevel gear factor of method B1 in the pitting limit: 1.2, back-solved so that ISO/TR 10300-30 Sample 1's sigma_HG comes out (the standard's clause could not be read); not verified", true),
+        both("ZK", ZK, "bevel gear factor of method B1 in the pitting limit: 1.2, back-solved so that ISO/TR 10300-30 Sample 1's sigma_HG comes out (the standard's clause could not be read)", true),
         each("ZNT", input.znt, "ISO 6336-2:2006 Table 2, no pitting permitted (N = 60 L n, log-log between knots, 0.85 at 1e10; plastics 1): ISO 10300-2 Table 6 could not be read", false),
         each("YFa", forms.map(|f| f.yfa), "tooth form factor, generated teeth, load at the tip (ISO 10300-3 eq. 6 to 17)", true),
         each("YSa", forms.map(|f| f.ysa), "(1.2 + 0.13 L) qs^(1/(1.21 + 2.3/L)) (ISO 10300-3 eq. 24 to 26)", true),
@@ -353,8 +353,8 @@ pub fn rate_input(input: &RatingInput) -> IsoRating {
         each("YdeltaRelT", ydelta, "(1 + sqrt(rho' chi*)) / (1 + sqrt(1.2 rho')), chi* = (1 + 2 qs)/5 (ISO 6336-3 method B; rho' of Table 4 by material class)", true),
         each("YRrelT", yr, "ISO 6336-3:2006 method B, 1.674 - 0.529 (Rz+1)^0.1 (steels, nodular iron), 4.299 - 3.259 (Rz+1)^0.0058 (grey iron, nitrided)", true),
         each("YX", yx, "ISO 6336-3:2006 method B on mmn", true),
-        both("SHmin", input.min_safety[0], "given (load.min_safety_pitting)", true),
-        both("SFmin", input.min_safety[1], "given (load.min_safety_bending)", true),
+        both("SHmin", input.min_safety[0], "load.min_safety_pitting (the verdict says whether from the file or the default)", true),
+        both("SFmin", input.min_safety[1], "load.min_safety_bending (the verdict says whether from the file or the default)", true),
     ];
     IsoRating {
         tangential_force_n: fmt,
