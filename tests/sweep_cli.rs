@@ -210,3 +210,63 @@ fn seed001_load_cases_run_as_a_multibody_sweep() {
         "1*(0.05*STEP(time, 0, 0, 1, 1))"
     );
 }
+
+/// Seed 002's sweep: its pairs are exact, so the transmission error over
+/// the grid is rounding noise (about 1e-14 deg, far below the check's
+/// 1 nrad = 5.7e-8 deg): it is left out of the weighted optimum with a
+/// warning naming it, both optima score on the report's 0 (best) to 1
+/// scale, and the command names every file it wrote (the points folder
+/// with its count).
+#[test]
+fn seed002_leaves_noise_out_of_the_optimum_and_lists_its_files() {
+    let dir = repo().join("target/sweep-tests/seed002");
+    let _ = std::fs::remove_dir_all(&dir);
+    let o = bevelforge(&[
+        "sweep",
+        "templates/seed002_sweep.toml",
+        "--out",
+        dir.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let text = String::from_utf8(o.stdout).unwrap();
+    assert_eq!(
+        text.matches("warning: objective left out of the weighted optimum: transmission_error")
+            .count(),
+        1,
+        "{text}"
+    );
+    let sweep = dir.join("seed002_sweep/sweep");
+    let a: serde_json::Value =
+        serde_json::from_slice(&std::fs::read(sweep.join("surfaces.json")).unwrap()).unwrap();
+    let left: Vec<&str> = a["left_out"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|l| l[0].as_str().unwrap())
+        .collect();
+    assert_eq!(left, ["transmission_error"]);
+    for which in ["grid_optimum", "surface_optimum"] {
+        let s = a[which]["score"].as_f64().unwrap();
+        assert!((0.0..=1.0).contains(&s), "{which} scores {s}");
+    }
+    let report = std::fs::read_to_string(sweep.join("report.md")).unwrap();
+    assert!(report.contains("0 is best, 1 worst"));
+    assert!(report.contains("Left out of the optimum (weight 0): transmission_error"));
+    // Every file at the folder's top is named once; the points by count.
+    let top: Vec<String> = std::fs::read_dir(&sweep)
+        .unwrap()
+        .flatten()
+        .filter(|e| e.path().is_file())
+        .map(|e| e.file_name().to_string_lossy().into_owned())
+        .collect();
+    for f in &top {
+        assert_eq!(text.matches(&format!("/{f}\n")).count(), 1, "{f}: {text}");
+    }
+    let points = std::fs::read_dir(sweep.join("points")).unwrap().count();
+    assert_eq!(points, 49);
+    assert!(
+        text.contains(&format!("points ({points} point files)")),
+        "{text}"
+    );
+    assert_eq!(text.matches("wrote ").count(), top.len() + 1, "{text}");
+}

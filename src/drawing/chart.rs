@@ -11,7 +11,7 @@
 //! the loose labelling replaced by ticks inside the data range, so the axis
 //! shows the data's own bounds).
 
-use super::svg::{Svg, P};
+use super::svg::{Svg, CHAR_W, FONT, P};
 use crate::numfmt::Quantity;
 
 #[cfg(test)]
@@ -79,6 +79,37 @@ impl Ticks {
             values,
             step,
             mantissa,
+            exponent,
+        }
+    }
+
+    /// Ticks at the given `values` (a heatmap's cell centres), labelled with
+    /// the decimals of their smallest spacing (the values of a sweep grid
+    /// are multiples of its step, so the labels show them exactly).
+    pub fn at(values: &[f64]) -> Ticks {
+        let gap = values
+            .windows(2)
+            .map(|w| (w[1] - w[0]).abs())
+            .filter(|d| *d > 0.0)
+            .fold(f64::INFINITY, f64::min);
+        if !gap.is_finite() {
+            return Ticks {
+                values: values.to_vec(),
+                ..Ticks::of([f64::NAN, f64::NAN])
+            };
+        }
+        // The decimals of the gap: 0.25 -> 2, 5 -> 0, 0.1 -> 1.
+        let mut exponent = gap.log10().floor() as i32;
+        while exponent > -12
+            && ((gap / 10f64.powi(exponent)).round() * 10f64.powi(exponent) - gap).abs()
+                > 1e-9 * gap
+        {
+            exponent -= 1;
+        }
+        Ticks {
+            values: values.to_vec(),
+            step: gap,
+            mantissa: 1,
             exponent,
         }
     }
@@ -217,7 +248,7 @@ pub fn distinct_pixels(points: &[P]) -> Vec<P> {
 }
 
 /// Data ranges mapped onto the plot area of a page (inside its margins).
-#[derive(Debug, Clone, Copy)]
+#[derive(Debug, Clone)]
 pub struct Chart {
     /// Page width and height, px.
     pub page: [f64; 2],
@@ -230,6 +261,10 @@ pub struct Chart {
     /// Grid lines across the plot area at the ticks (off for heatmaps,
     /// whose cells the grid would hide: short tick marks outside instead).
     pub grid: bool,
+    /// Tick positions along x and y given by the caller (a heatmap's cell
+    /// centres, so each tick names a cell), in the axes' units; `None`: the
+    /// 1-2-5 ticks of the range.
+    pub at_values: [Option<Vec<f64>>; 2],
 }
 
 /// A range widened when it is empty or not finite, so a flat or missing
@@ -251,6 +286,7 @@ impl Chart {
             x: usable(x),
             y: usable(y),
             grid: true,
+            at_values: [None, None],
         }
     }
 
@@ -293,7 +329,11 @@ impl Chart {
     /// Grid (or tick marks), tick labels, outline and axis titles; the
     /// titles carry the unit (`"time, s"`).
     pub fn axes(&self, svg: &mut Svg, x_label: &str, y_label: &str) {
-        let (tx, ty) = (Ticks::of(self.x), Ticks::of(self.y));
+        let ticks = |k: usize, range: [f64; 2]| match &self.at_values[k] {
+            Some(v) => Ticks::at(v),
+            None => Ticks::of(range),
+        };
+        let (tx, ty) = (ticks(0, self.x), ticks(1, self.y));
         for &v in &tx.values {
             let (a, b) = (self.at(v, self.y[0]), self.at(v, self.y[1]));
             if self.grid {
@@ -353,11 +393,18 @@ impl Chart {
         }
         let r = usable(range);
         let ticks = Ticks::of(r);
+        let mut widest = 0;
         for &v in &ticks.values {
             let y = y1 - (v - r[0]) / (r[1] - r[0]) * (y1 - y0);
             svg.line([x0 + 16.0, y], [x0 + 20.0, y], "dim");
-            svg.text([x0 + 23.0, y + 4.0], 0.0, &ticks.label(v), None, "start");
+            let label = ticks.label(v);
+            widest = widest.max(label.chars().count());
+            svg.text([x0 + 23.0, y + 4.0], 0.0, &label, None, "start");
         }
-        svg.text([x0 + 8.0, y0 - 8.0], 0.0, unit, None, "middle");
+        // The title runs up the bar's right side, beyond the widest tick
+        // label (CHAR_W px a character), so no tick can run into it
+        // however long either is; centred on the bar.
+        let x = x0 + 23.0 + CHAR_W * widest as f64 + FONT + 3.0;
+        svg.text([x, 0.5 * (y0 + y1)], -90.0, unit, None, "middle");
     }
 }

@@ -39,10 +39,10 @@ struct Placed {
 }
 
 /// Font size of the page, px (the `font-size` of [`Svg::finish`]).
-const FONT: f64 = 11.0;
+pub const FONT: f64 = 11.0;
 /// Width of a character of the sans-serif font at [`FONT`], an upper
 /// estimate (the average is about 0.55 em), px.
-const CHAR_W: f64 = 6.5;
+pub const CHAR_W: f64 = 6.5;
 
 /// Box of an unrotated text of `n` characters with its baseline at `at`, anchored `anchor`.
 fn text_box(at: P, n: usize, anchor: &str) -> [P; 2] {

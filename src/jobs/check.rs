@@ -184,7 +184,11 @@ fn summary_text(r: &CheckReport, gear_pitch_diameter: &f64) -> String {
     for (k, v) in r.mounting.active() {
         let _ = writeln!(m, "mounting: {k} = {v}");
     }
-    let _ = writeln!(m, "contact ratio (measured)        {}", RATIO.of(s.contact_ratio));
+    let _ = writeln!(
+        m,
+        "contact ratio (measured)        {}",
+        RATIO.of(s.contact_ratio)
+    );
     let _ = writeln!(
         m,
         "transmission error p-p         {} urad ({} um at the gear's outer pitch circle)",
@@ -234,4 +238,54 @@ fn summary_text(r: &CheckReport, gear_pitch_diameter: &f64) -> String {
         );
     }
     m
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Seed 000's miter pair as designed is exact (conjugate flanks, no
+    /// backlash, no mounting error): its transmission error and backlash
+    /// are zero up to rounding (1e-16 rad, 1e-17 mm). The summary prints
+    /// them as 0, never `-0.0000`, and the TE plot is drawn flat with the
+    /// resolution in its title instead of auto-scaled onto the noise.
+    #[test]
+    fn the_exact_pair_prints_no_negative_zero_and_plots_flat_te() {
+        let path = concat!(
+            env!("CARGO_MANIFEST_DIR"),
+            "/templates/seed000_miter_35x35.toml"
+        );
+        let spec = crate::spec::parse_toml(&std::fs::read_to_string(path).unwrap()).unwrap();
+        let req = CheckRequest {
+            step_deg: 0.5,
+            range_deg: Some(30.0),
+            rows: 5,
+            mounting: Mounting::default(),
+        };
+        let (files, text) = check_outputs(&spec, Trust::Primary, &req).unwrap();
+        assert!(!text.contains("-0"), "{text}");
+        assert!(
+            text.contains("transmission error p-p         0 urad"),
+            "{text}"
+        );
+        assert!(
+            text.contains("backlash (outer pitch circle)   0 .. 0 mm"),
+            "{text}"
+        );
+        let svg = files
+            .iter()
+            .find(|(n, _)| n == "transmission_error.svg")
+            .map(|(_, b)| String::from_utf8(b.clone()).unwrap())
+            .unwrap();
+        assert!(svg.contains("constant (within 0.001 urad)"), "{svg}");
+        let curve = svg.split("class=\"curve\" points=\"").nth(1).unwrap();
+        let ys: Vec<&str> = curve
+            .split('"')
+            .next()
+            .unwrap()
+            .split_whitespace()
+            .map(|p| p.split(',').nth(1).unwrap())
+            .collect();
+        assert!(ys.len() > 2 && ys.iter().all(|y| *y == ys[0]), "{ys:?}");
+    }
 }

@@ -4,11 +4,11 @@
 
 use crate::design::stated::Trust;
 use crate::error::Error;
-use crate::spec::PairSpec;
 use crate::numfmt::{
-    Quantity, CYCLES, FACTOR, FORCE_LBF, FRACTION, FORCE_N, LENGTH_IN, LENGTH_MM, LIFE_H, POWER_KW, SAFETY, SPEED, SPEED_RPM,
-    STRESS_MPA, STRESS_PSI, TORQUE_NM,
+    Quantity, CYCLES, FACTOR, FORCE_LBF, FORCE_N, FRACTION, LENGTH_IN, LENGTH_MM, LIFE_H, POWER_KW,
+    SAFETY, SPEED, SPEED_RPM, STRESS_MPA, STRESS_PSI, TORQUE_NM,
 };
+use crate::spec::PairSpec;
 use crate::stress::verdict::Verdict;
 use crate::stress::{rate, StressReport};
 use std::fmt::Write;
@@ -92,7 +92,10 @@ pub fn table(r: &StressReport) -> String {
         let _ = writeln!(
             s,
             "| {} | {} | {} | {}{mark} |",
-            f.symbol, FACTOR.of(f.pinion), FACTOR.of(f.gear), f.source
+            f.symbol,
+            FACTOR.of(f.pinion),
+            FACTOR.of(f.gear),
+            f.source
         );
     }
     let _ = writeln!(s, "\n| result | pinion | gear |\n|---|---|---|");
@@ -102,12 +105,22 @@ pub fn table(r: &StressReport) -> String {
     row(&mut s, "sigma_H0 (MPa)", [i.sigma_h0_mpa; 2], STRESS_MPA);
     row(&mut s, "sigma_H (MPa)", i.sigma_h_mpa, STRESS_MPA);
     row(&mut s, "sigma_HG limit (MPa)", i.sigma_hg_mpa, STRESS_MPA);
-    row(&mut s, "sigma_HP = HG/SHmin (MPa)", i.sigma_hp_mpa, STRESS_MPA);
+    row(
+        &mut s,
+        "sigma_HP = HG/SHmin (MPa)",
+        i.sigma_hp_mpa,
+        STRESS_MPA,
+    );
     row(&mut s, "SH", i.safety_pitting, SAFETY);
     row(&mut s, "sigma_F0 (MPa)", i.sigma_f0_mpa, STRESS_MPA);
     row(&mut s, "sigma_F (MPa)", i.sigma_f_mpa, STRESS_MPA);
     row(&mut s, "sigma_FG limit (MPa)", i.sigma_fg_mpa, STRESS_MPA);
-    row(&mut s, "sigma_FP = FG/SFmin (MPa)", i.sigma_fp_mpa, STRESS_MPA);
+    row(
+        &mut s,
+        "sigma_FP = FG/SFmin (MPa)",
+        i.sigma_fp_mpa,
+        STRESS_MPA,
+    );
     row(&mut s, "SF", i.safety_bending, SAFETY);
 
     let a = &r.agma2003;
@@ -145,7 +158,10 @@ pub fn table(r: &StressReport) -> String {
             );
         }
         (None, used) => {
-            let _ = writeln!(s, "\nI (pitting geometry factor): {used} used; not computed (see the warnings)");
+            let _ = writeln!(
+                s,
+                "\nI (pitting geometry factor): {used} used; not computed (see the warnings)"
+            );
         }
     }
     let [ju1, ju2] = a.geometry_j_used;

@@ -44,10 +44,16 @@ impl Mounting {
             v.push(("offset", format!("{} mm", LENGTH_MM.of(self.offset))));
         }
         if self.pinion_axial != 0.0 {
-            v.push(("pinion_axial", format!("{} mm", LENGTH_MM.of(self.pinion_axial))));
+            v.push((
+                "pinion_axial",
+                format!("{} mm", LENGTH_MM.of(self.pinion_axial)),
+            ));
         }
         if self.gear_axial != 0.0 {
-            v.push(("gear_axial", format!("{} mm", LENGTH_MM.of(self.gear_axial))));
+            v.push((
+                "gear_axial",
+                format!("{} mm", LENGTH_MM.of(self.gear_axial)),
+            ));
         }
         if self.shaft_angle_error != 0.0 {
             v.push((

@@ -39,7 +39,13 @@ pub fn transmission_error_svg(r: &CheckReport, title: &str) -> String {
             TE_URAD.show(r.summary.transmission_error_peak_to_peak * 1e6)
         )
     });
-    svg.text([W / 2.0, 24.0], 0.0, &format!("{title}: {what}"), None, "middle");
+    svg.text(
+        [W / 2.0, 24.0],
+        0.0,
+        &format!("{title}: {what}"),
+        None,
+        "middle",
+    );
     svg.finish(&format!("{title} transmission error"))
 }
 

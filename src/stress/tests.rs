@@ -395,16 +395,26 @@ fn seed000_verdict_fails_pitting_and_bending() {
         ("AGMA", "bending", 0.570, 1.3),
     ] {
         let c = find(standard, mode);
-        assert!(near(c.safety, safety, 1e-3), "{standard} {mode}: {}", c.safety);
+        assert!(
+            near(c.safety, safety, 1e-3),
+            "{standard} {mode}: {}",
+            c.safety
+        );
         assert_eq!(c.minimum, minimum);
         assert!(!c.pass, "{standard} {mode}");
         assert!(c.minimum_source.contains("default"), "{}", c.minimum_source);
     }
-    assert_eq!((v.checks[0].standard, v.checks[0].mode), ("AGMA 2003", "bending"));
+    assert_eq!(
+        (v.checks[0].standard, v.checks[0].mode),
+        ("AGMA 2003", "bending")
+    );
     let text = crate::jobs::stress::table(&r);
     assert!(text.contains("## Verdict: FAIL"), "{text}");
     assert!(text.contains("life 20000 h"), "{text}");
-    assert!(!text.contains("(not verified) (not verified)") && !text.contains("not verified (not verified)"));
+    assert!(
+        !text.contains("(not verified) (not verified)")
+            && !text.contains("not verified (not verified)")
+    );
 }
 
 /// The same pair at a tenth of the torque passes every check (root
@@ -419,9 +429,18 @@ fn seed000_at_a_tenth_of_the_torque_passes() {
     spec.given.push("load.min_safety_pitting");
     let r = rate(&spec, Trust::Primary).unwrap();
     assert!(r.verdict.pass, "{:?}", r.verdict);
-    assert!(r.verdict.checks.iter().all(|c| c.pass && c.safety > c.minimum));
+    assert!(r
+        .verdict
+        .checks
+        .iter()
+        .all(|c| c.pass && c.safety > c.minimum));
     assert_eq!(r.verdict.checks.len(), 4);
-    let pit = r.verdict.checks.iter().find(|c| c.mode == "pitting").unwrap();
+    let pit = r
+        .verdict
+        .checks
+        .iter()
+        .find(|c| c.mode == "pitting")
+        .unwrap();
     assert_eq!(pit.minimum_source, "load.min_safety_pitting in the file");
     assert!(crate::jobs::stress::table(&r).contains("## Verdict: PASS"));
 }

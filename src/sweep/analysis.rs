@@ -106,7 +106,7 @@ fn leave_out(metric: Metric, values: &[f64], fit: Option<&Fit>) -> Option<String
     let unit = metric.unit();
     if values.is_empty() || hi - lo < metric.resolution() {
         return Some(format!(
-            "{}: its range over the grid ({:e} {unit}) is below its resolution ({:e} {unit}), so it is constant as far as the sweep can tell",
+            "{}: its range over the grid ({:.2e} {unit}) is below its resolution ({:.2e} {unit}), so it is constant as far as the sweep can tell",
             metric.name(),
             (hi - lo).max(0.0),
             metric.resolution()

@@ -230,6 +230,8 @@ fn plots(s: &SweepSummary, a: &Analysis) -> Vec<(String, Vec<u8>)> {
                     &pts,
                     &curve,
                     bound(m),
+                    m.resolution(),
+                    m.unit(),
                 )
                 .into_bytes(),
             ));
@@ -264,6 +266,8 @@ fn plots(s: &SweepSummary, a: &Analysis) -> Vec<(String, Vec<u8>)> {
                 ys,
                 &z,
                 &[],
+                m.resolution(),
+                m.unit(),
             )
             .into_bytes(),
         ));
@@ -308,6 +312,8 @@ fn plots(s: &SweepSummary, a: &Analysis) -> Vec<(String, Vec<u8>)> {
                     &fy,
                     &z,
                     &marks,
+                    m.resolution(),
+                    m.unit(),
                 )
                 .into_bytes(),
             ));

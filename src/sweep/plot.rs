@@ -49,8 +49,18 @@ fn edges(v: &[f64]) -> Vec<f64> {
     e
 }
 
+/// The title note of a metric whose values span less than its
+/// `resolution` (in `unit`): drawn as one constant value.
+fn constant_note(lo: f64, hi: f64, resolution: f64, unit: &str) -> Option<String> {
+    (lo.is_finite() && hi - lo < resolution)
+        .then(|| format!(" - constant (within {resolution:.2e} {unit})"))
+}
+
 /// A heatmap: `z[i][j]` at (`xs[i]`, `ys[j]`), none for a missing point
 /// (drawn crossed); `marks` are points drawn as dots (e.g. the optimum).
+/// Ticks sit on the cell centres (the grid values). Values spanning less
+/// than `resolution` (`unit`) are drawn in one colour, "constant" in the title.
+#[allow(clippy::too_many_arguments)]
 pub fn heatmap(
     title: &str,
     labels: [&str; 3],
@@ -58,10 +68,13 @@ pub fn heatmap(
     ys: &[f64],
     z: &[Vec<Option<f64>>],
     marks: &[[f64; 2]],
+    resolution: f64,
+    unit: &str,
 ) -> String {
     let (ex, ey) = (edges(xs), edges(ys));
     let axes = Chart {
         grid: false,
+        at_values: [Some(xs.to_vec()), Some(ys.to_vec())],
         ..Chart::new(
             [W, H],
             MARGIN,
@@ -78,6 +91,15 @@ pub fn heatmap(
         .collect();
     let lo = vals.iter().copied().fold(f64::INFINITY, f64::min);
     let hi = vals.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+    let flat = constant_note(lo, hi, resolution, unit);
+    let (lo, hi) = if flat.is_some() {
+        let mean = vals.iter().sum::<f64>() / vals.len() as f64;
+        (mean, mean)
+    } else {
+        (lo, hi)
+    };
+    let title = format!("{title}{}", flat.unwrap_or_default());
+    let title = title.as_str();
     let t = |v: f64| if hi > lo { (v - lo) / (hi - lo) } else { 0.5 };
     let mut svg = Svg::new(W, H);
     for (i, row) in z.iter().enumerate() {
@@ -106,14 +128,31 @@ pub fn heatmap(
 }
 
 /// A metric against one parameter: the points as dots, the surface as a
-/// curve; `bound` says whether the metric can be negative.
+/// curve; `bound` says whether the metric can be negative. Values spanning
+/// less than `resolution` (`unit`) are drawn flat at their mean, "constant"
+/// in the title.
 pub fn line(
     title: &str,
     labels: [&str; 2],
     pts: &[[f64; 2]],
     curve: &[[f64; 2]],
     bound: Bound,
+    resolution: f64,
+    unit: &str,
 ) -> String {
+    let lo = pts.iter().map(|p| p[1]).fold(f64::INFINITY, f64::min);
+    let hi = pts.iter().map(|p| p[1]).fold(f64::NEG_INFINITY, f64::max);
+    let flat = constant_note(lo, hi, resolution, unit);
+    let (pts, curve) = if flat.is_some() {
+        let mean = pts.iter().map(|p| p[1]).sum::<f64>() / pts.len() as f64;
+        let level = |v: &[[f64; 2]]| v.iter().map(|p| [p[0], mean]).collect::<Vec<_>>();
+        (level(pts), level(curve))
+    } else {
+        (pts.to_vec(), curve.to_vec())
+    };
+    let (pts, curve) = (&pts[..], &curve[..]);
+    let title = format!("{title}{}", flat.unwrap_or_default());
+    let title = title.as_str();
     let all = || pts.iter().chain(curve);
     let axes = Chart::new(
         [W, H],
@@ -165,4 +204,63 @@ pub fn pareto(
     }
     draw(&axes, &mut svg, title, labels[0], labels[1]);
     svg.finish(title)
+}
+
+#[cfg(test)]
+mod tests {
+    /// Seed 002's grid: pitch diameter 30 to 150 by 20 (7 cells across).
+    /// Every x tick label is a grid value, placed at its cell's centre: the
+    /// plot area 80 .. 510 px (640 - 130) is 7 cells of 430/7 px, cell i's
+    /// centre at 80 + (i + 0.5) 430/7.
+    #[test]
+    fn heatmap_ticks_sit_on_cell_centres() {
+        let xs = [30.0, 50.0, 70.0, 90.0, 110.0, 130.0, 150.0];
+        let ys = [50.0, 55.0, 60.0];
+        let z = vec![vec![Some(1.0), Some(2.0), Some(3.0)]; 7];
+        let svg = super::heatmap("t", ["x", "y", "z"], &xs, &ys, &z, &[], 1e-9, "-");
+        let bottom = format!("y=\"{:.2}\"", 480.0 - 60.0 + 16.0);
+        let mut found = vec![];
+        for t in svg.split("<text ").skip(1).filter(|t| t.contains(&bottom)) {
+            let x: f64 = t[3..3 + t[3..].find('"').unwrap()].parse().unwrap();
+            let label = &t[t.find('>').unwrap() + 1..t.find("</text>").unwrap()];
+            found.push((label.to_string(), x));
+        }
+        assert_eq!(found.len(), 7, "{found:?}");
+        for (i, (label, x)) in found.iter().enumerate() {
+            assert_eq!(label, &format!("{}", xs[i]));
+            let centre = 80.0 + (i as f64 + 0.5) * 430.0 / 7.0;
+            assert!((x - centre).abs() < 0.01, "{label} at {x}, centre {centre}");
+        }
+    }
+
+    /// A metric spanning less than its resolution (seed 002's TE, 1.9e-14
+    /// deg against 5.7e-8) is one colour with "constant" in the title.
+    #[test]
+    fn a_metric_below_its_resolution_is_drawn_constant() {
+        let z = vec![
+            vec![Some(1.0e-14), Some(2.9e-14)],
+            vec![Some(0.0), Some(1.5e-14)],
+        ];
+        let svg = super::heatmap(
+            "te",
+            ["x", "y", "z"],
+            &[1.0, 2.0],
+            &[1.0, 2.0],
+            &z,
+            &[],
+            5.73e-8,
+            "deg",
+        );
+        assert!(svg.contains("te - constant (within 5.73e-8 deg)"), "{svg}");
+        let fills: std::collections::BTreeSet<&str> =
+            svg.split("fill=\"#").skip(1).map(|f| &f[..6]).collect();
+        // One cell colour (plus the colour bar's 50 shades).
+        let cells = svg
+            .matches(&format!(
+                "fill=\"#{}\"",
+                super::colour(0.5).trim_start_matches('#')
+            ))
+            .count();
+        assert!(cells >= 4, "{fills:?}");
+    }
 }

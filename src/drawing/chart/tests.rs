@@ -125,3 +125,110 @@ fn dots_in_one_pixel_are_drawn_once() {
     ];
     assert_eq!(distinct_pixels(&pts), [[1.2, 1.1], [2.6, 1.0]]);
 }
+
+/// A text of the SVG: baseline point, angle (deg), anchor, content.
+fn texts(svg: &str) -> Vec<([f64; 2], f64, String, String)> {
+    let attr = |t: &str, name: &str| -> String {
+        let k = t.find(&format!("{name}=\"")).unwrap() + name.len() + 2;
+        t[k..k + t[k..].find('"').unwrap()].to_string()
+    };
+    svg.split("<text ")
+        .skip(1)
+        .map(|t| {
+            let rot = attr(t, "transform");
+            let angle: f64 = rot["rotate(".len()..]
+                .split(' ')
+                .next()
+                .unwrap()
+                .parse()
+                .unwrap();
+            let content = t[t.find('>').unwrap() + 1..t.find("</text>").unwrap()].to_string();
+            (
+                [attr(t, "x").parse().unwrap(), attr(t, "y").parse().unwrap()],
+                angle,
+                attr(t, "text-anchor"),
+                content,
+            )
+        })
+        .collect()
+}
+
+/// The page box of a text, by the SVG writer's estimate (CHAR_W px a
+/// character, FONT px high, 3 px below the baseline), turned by its angle
+/// (0 or -90 here).
+fn page_box(at: [f64; 2], angle: f64, anchor: &str, n: usize) -> [[f64; 2]; 2] {
+    use crate::drawing::svg::{CHAR_W, FONT};
+    let w = CHAR_W * n as f64;
+    let along = match anchor {
+        "end" => [-w, 0.0],
+        "middle" => [-0.5 * w, 0.5 * w],
+        _ => [0.0, w],
+    };
+    if angle == 0.0 {
+        [
+            [at[0] + along[0], at[1] - FONT],
+            [at[0] + along[1], at[1] + 3.0],
+        ]
+    } else {
+        // Turned -90: the text runs upwards, its glyphs left of the baseline.
+        assert_eq!(angle, -90.0);
+        [
+            [at[0] - FONT, at[1] - along[1]],
+            [at[0] + 3.0, at[1] - along[0]],
+        ]
+    }
+}
+
+fn overlap(a: [[f64; 2]; 2], b: [[f64; 2]; 2]) -> bool {
+    a[0][0] < b[1][0] && b[0][0] < a[1][0] && a[0][1] < b[1][1] && b[0][1] < a[1][1]
+}
+
+/// The colour bar's title never touches a tick label, however long either
+/// is: a long title (issue 28's "transmission_error (deg)") over ticks from
+/// 0 to the top of the bar, and scientific labels of a tiny range.
+#[test]
+fn colour_bar_title_and_ticks_never_overlap() {
+    use super::Chart;
+    use crate::drawing::svg::Svg;
+    for (range, unit) in [
+        ([0.0, 1.0], "transmission_error (deg)"),
+        ([1.0e-14, 2.9e-14], "MPa"),
+        ([-3765.0, 12000.0], "contact_stress (MPa)"),
+    ] {
+        let chart = Chart::new(
+            [640.0, 480.0],
+            [80.0, 130.0, 40.0, 60.0],
+            [0.0, 1.0],
+            [0.0, 1.0],
+        );
+        let mut svg = Svg::new(640.0, 480.0);
+        chart.colour_bar(&mut svg, range, unit, |_| "#000000".into());
+        let page = svg.finish("t");
+        let t = texts(&page);
+        assert!(t.len() >= 3, "{page}");
+        let boxes: Vec<_> = t
+            .iter()
+            .map(|(at, a, anchor, c)| (page_box(*at, *a, anchor, c.chars().count()), c))
+            .collect();
+        for (i, (a, ta)) in boxes.iter().enumerate() {
+            assert!(a[1][0] <= 640.0, "{ta} leaves the page: {a:?}");
+            for (b, tb) in &boxes[i + 1..] {
+                assert!(!overlap(*a, *b), "{ta} {a:?} overlaps {tb} {b:?}");
+            }
+        }
+    }
+}
+
+/// Given tick values (a heatmap's cell centres) are the ticks, labelled
+/// with the decimals of their spacing: 30, 50 .. 150 whole; 0.25 steps
+/// with two decimals.
+#[test]
+fn ticks_at_given_values_keep_them_and_their_decimals() {
+    let t = super::Ticks::at(&[30.0, 50.0, 70.0, 150.0]);
+    assert_eq!(t.values, [30.0, 50.0, 70.0, 150.0]);
+    let l: Vec<String> = t.values.iter().map(|&v| t.label(v)).collect();
+    assert_eq!(l, ["30", "50", "70", "150"]);
+    let t = super::Ticks::at(&[0.25, 0.5, 0.75]);
+    let l: Vec<String> = t.values.iter().map(|&v| t.label(v)).collect();
+    assert_eq!(l, ["0.25", "0.50", "0.75"]);
+}
