@@ -22,8 +22,9 @@ pub struct Cli {
 /// Subcommands.
 #[derive(Debug, Subcommand)]
 pub enum Command {
-    /// Build both members and write OUT/NAME/{pinion,gear,pair}.step,
-    /// pinion.stl, gear.stl and report.json.
+    /// Build both members and write OUT/NAME/: pinion.step, gear.step,
+    /// pair.step, pinion.stl, gear.stl, pair.3mf, report.json and the
+    /// drawings pinion.svg and gear.svg (or the files --write names).
     Generate(GenerateArgs),
     /// Print the pair's derived numbers (cones, addenda, thickness, virtual gears).
     Explain(ExplainArgs),
@@ -661,5 +662,28 @@ fn load(file: &Option<PathBuf>) -> Result<crate::spec::PairSpec, Error> {
     match file {
         Some(p) => read_spec(p),
         None => Ok(crate::spec::parse_toml(DEFAULT_TEMPLATE)?),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::Cli;
+    use clap::CommandFactory;
+
+    /// `generate --help` names every file generate can write (the list the
+    /// writer itself keeps, `Outputs::ALL.file_names()`).
+    #[test]
+    fn generate_help_names_every_file_it_writes() {
+        let mut cli = Cli::command();
+        let help = cli
+            .find_subcommand_mut("generate")
+            .unwrap()
+            .render_long_help()
+            .to_string();
+        let names = crate::jobs::generate::Outputs::ALL.file_names();
+        assert!(names.len() >= 9, "{names:?}");
+        for name in names {
+            assert!(help.contains(name), "{name} missing from:\n{help}");
+        }
     }
 }

@@ -186,7 +186,7 @@ mod tests {
         // Lengths: 6 digits but at most 4 decimals.
         assert_eq!(LENGTH_MM.show(61.237_243_6), "61.2372");
         assert_eq!(LENGTH_MM.show(0.05), "0.0500");
-        assert_eq!(LENGTH_MM.show(1234.567_89), "1234.57");
+        assert_eq!(LENGTH_MM.show(1_234.567_89), "1234.57");
     }
 
     #[test]

@@ -290,10 +290,85 @@ impl GearModel {
     }
 }
 
-/// Both members' models of a pair.
+/// Both members' models of a pair. An undercut refusal carries the
+/// smallest profile shift that clears it ([`clearing_shift`]).
 pub fn pair_models(pair: &PairDesign, spec: &PairSpec) -> Result<[GearModel; 2], ModelError> {
-    Ok([
-        GearModel::new(pair, spec, Member::Pinion)?,
-        GearModel::new(pair, spec, Member::Gear)?,
-    ])
+    let build = |member| {
+        GearModel::new(pair, spec, member).map_err(|e| match e {
+            ModelError::Profile(ProfileError::Undercut {
+                member: name,
+                depth_um,
+                ..
+            }) => ModelError::Profile(ProfileError::Undercut {
+                member: name,
+                depth_um,
+                clearing_shift: clearing_shift(spec, member),
+            }),
+            e => e,
+        })
+    };
+    Ok([build(Member::Pinion)?, build(Member::Gear)?])
+}
+
+/// The smallest change of `pair.profile_shift`, in steps of 0.01 within
+/// the key's range -1 .. 1, at which `member`'s tooth builds without
+/// undercut: raised for the pinion (x1), lowered for the gear (which gets
+/// -x1). Each candidate is designed from the primary parameters and its
+/// outline generated, so the answer is the tooth generator's own, not the
+/// rack limit's estimate. None when no shift in the range clears it (or
+/// the design refuses the shift, e.g. pointed teeth, first).
+pub fn clearing_shift(spec: &PairSpec, member: Member) -> Option<f64> {
+    let sign = match member {
+        Member::Pinion => 1.0,
+        Member::Gear => -1.0,
+    };
+    let start = (spec.pair.profile_shift * 100.0).round() as i32;
+    (1..=200).find_map(|k| {
+        let x = f64::from(start) / 100.0 + sign * f64::from(k) / 100.0;
+        if x.abs() > 1.0 + 1e-9 {
+            return None;
+        }
+        let mut s = spec.clone();
+        s.pair.profile_shift = x;
+        let d =
+            crate::design::stated::design_spec(&s, crate::design::stated::Trust::Primary).ok()?;
+        Tooth::new(&d, d.member(member), s.pair.profile, s.pair.end_faces)
+            .ok()
+            .map(|_| x)
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// An 8:8 miter pinion (m 3, 20 deg) has zv = 8 / cos 45 = 11.31 virtual
+    /// teeth, below the rack limit 2 / sin^2 20 = 17.1: it undercuts. The
+    /// rack limit zv >= 2 (1 - x) / sin^2 a (KHK, "undercut") puts the
+    /// cure near x = 1 - 11.31 sin^2 20 / 2 = 0.34; the generator's own
+    /// answer is within a few hundredths of it, the shift 0.01 below still
+    /// undercuts, and the refusal names the value.
+    #[test]
+    fn the_undercut_refusal_gives_the_shift_that_clears_it() {
+        let toml = "name = \"u\"\n[pair]\nteeth_pinion = 8\nteeth_gear = 8\nmodule = 3\npressure_angle = 20\nface_width = 6\nshaft_angle = 90\n";
+        let spec = crate::spec::parse_toml(toml).unwrap();
+        let d = crate::design::stated::design_spec(&spec, crate::design::stated::Trust::Primary)
+            .unwrap();
+        let e = pair_models(&d, &spec).unwrap_err().to_string();
+        let x = clearing_shift(&spec, Member::Pinion).unwrap();
+        let rack = 1.0 - (8.0 / 45f64.to_radians().cos()) * 20f64.to_radians().sin().powi(2) / 2.0;
+        assert!((x - rack).abs() < 0.06, "x {x}, rack limit {rack}");
+        assert!(
+            e.contains(&format!("raise pair.profile_shift to {x:.2}")),
+            "{e}"
+        );
+        let build = |x: f64| {
+            let mut s = spec.clone();
+            s.pair.profile_shift = x;
+            let d = crate::design::stated::design_spec(&s, crate::design::stated::Trust::Primary)
+                .unwrap();
+            Tooth::new(&d, &d.pinion, s.pair.profile, s.pair.end_faces).is_ok()
+        };
+        assert!(build(x) && !build(x - 0.01));
+    }
 }

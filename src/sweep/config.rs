@@ -187,6 +187,16 @@ pub enum Goal {
     Max,
 }
 
+impl Goal {
+    /// The name in files and reports ("min", "max").
+    pub fn name(self) -> &'static str {
+        match self {
+            Goal::Min => "min",
+            Goal::Max => "max",
+        }
+    }
+}
+
 /// One weighted objective.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct Objective {

@@ -335,8 +335,8 @@ fn plots(s: &SweepSummary, a: &Analysis) -> Vec<(String, Vec<u8>)> {
             .filter(|p| a.pareto_front.contains(&p.point))
             .filter_map(pt)
             .collect();
-        let l0 = format!("{} ({}, {:?})", m0.name(), m0.unit(), c.goal(m0)).to_lowercase();
-        let l1 = format!("{} ({}, {:?})", m1.name(), m1.unit(), c.goal(m1)).to_lowercase();
+        let l0 = format!("{} ({}, {})", m0.name(), m0.unit(), c.goal(m0).name());
+        let l1 = format!("{} ({}, {})", m1.name(), m1.unit(), c.goal(m1).name());
         out.push((
             "pareto.svg".into(),
             super::plot::pareto(
@@ -451,7 +451,7 @@ fn report(s: &SweepSummary, a: &Analysis, plots: &[(String, Vec<u8>)]) -> String
     let obj: Vec<String> = a
         .objectives
         .iter()
-        .map(|(m, goal, w)| format!("{:?} {} (weight {w})", goal, m.name()).to_lowercase())
+        .map(|(m, goal, w)| format!("{} {} (weight {w})", goal.name(), m.name()))
         .collect();
     let _ = writeln!(r, "Objectives: {}. Score = sum w n / sum w over the objectives kept, with each metric normalised to [0, 1] over the grid's points (a surface's prediction beyond them counts as their end; n = 1 - n for a maximised one): 0 is best, 1 worst.\n", obj.join(", "));
     for (_, why) in &a.left_out {
@@ -489,7 +489,7 @@ fn report(s: &SweepSummary, a: &Analysis, plots: &[(String, Vec<u8>)]) -> String
     let pm: Vec<String> = a
         .pareto_metrics
         .iter()
-        .map(|(m, goal)| format!("{} ({:?})", m.name(), goal).to_lowercase())
+        .map(|(m, goal)| format!("{} ({})", m.name(), goal.name()))
         .collect();
     let _ = writeln!(
         r,

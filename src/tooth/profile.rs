@@ -14,16 +14,33 @@ use crate::geom::{azimuth, bisect, polar, rotate_z, V3};
 use crate::spec::ProfileKind;
 use std::f64::consts::{FRAC_PI_2, PI};
 
+/// What to change against an undercut: the computed shift when there is
+/// one (the pinion gets +x, the gear -x, so the gear's cure lowers it).
+fn undercut_cure(member: &str, shift: Option<f64>) -> String {
+    let way = if member == "gear" { "lower" } else { "raise" };
+    match shift {
+        Some(x) => format!(
+            "{way} pair.profile_shift to {x:.2} (the smallest change, in steps of 0.01, that clears it) or use more teeth"
+        ),
+        None => format!("{way} pair.profile_shift or use more teeth (no profile shift within -1 .. 1 clears it)"),
+    }
+}
+
 /// Why a tooth outline cannot be made.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum ProfileError {
     /// The generating tool cuts into the working flank.
-    #[error("{member}: undercut: the generated fillet cuts {depth_um:.2} um into the flank; raise pair.profile_shift (pinion) or the tooth count")]
+    #[error("{member}: undercut: the generated fillet cuts {depth_um:.2} um into the flank; {}", undercut_cure(member, *clearing_shift))]
     Undercut {
         /// pinion or gear.
         member: &'static str,
         /// Largest depth of the cut at the heel, um.
         depth_um: f64,
+        /// The smallest change of pair.profile_shift (in steps of 0.01) whose
+        /// tooth builds without undercut: the value to give (unitless);
+        /// None when no shift within the key's range clears it, or before
+        /// the model layer has searched.
+        clearing_shift: Option<f64>,
     },
     /// The tool's corners leave no root land.
     #[error("pair.tool_edge_radius = {value}: the {member}'s fillets overlap in the tooth space (no root land left); allowed up to about {limit:.3}")]
@@ -347,6 +364,7 @@ impl ToothProfile {
             return Err(ProfileError::Undercut {
                 member,
                 depth_um: worst * 1e3,
+                clearing_shift: None,
             });
         }
         Ok(worst)
