@@ -84,9 +84,54 @@ fn templates() -> Vec<PathBuf> {
     out
 }
 
+/// Where `text` shows Rust's Debug form of a struct (issue 28: the
+/// multibody header printed `Recurdyn { k: 10000.0, ...}`): a `{`, maybe
+/// whitespace, a field name and a `:` (not `::`). JSON's keys are quoted
+/// and SVG style rules are left out, so neither matches.
+fn debug_text(text: &str) -> Option<String> {
+    let mut text = text.to_string();
+    while let (Some(a), Some(b)) = (text.find("<style"), text.find("</style>")) {
+        if b < a {
+            break;
+        }
+        text.replace_range(a..b + "</style>".len(), "");
+    }
+    let bytes = text.as_bytes();
+    for (i, _) in text.match_indices('{') {
+        let mut j = i + 1;
+        while j < bytes.len() && bytes[j].is_ascii_whitespace() {
+            j += 1;
+        }
+        let start = j;
+        while j < bytes.len() && (bytes[j].is_ascii_alphanumeric() || bytes[j] == b'_') {
+            j += 1;
+        }
+        let named = j > start && !bytes[start].is_ascii_digit();
+        if named && bytes.get(j) == Some(&b':') && bytes.get(j + 1) != Some(&b':') {
+            let end = (j + 40).min(text.len());
+            let end = (end..=text.len())
+                .find(|&e| text.is_char_boundary(e))
+                .unwrap();
+            return Some(text[i..end].to_string());
+        }
+    }
+    None
+}
+
+#[test]
+fn debug_text_is_recognised() {
+    assert!(debug_text("law Recurdyn { k: 10000.0, c: 1.0 }").is_some());
+    assert!(debug_text("Foo {\n    bar: 1,\n}").is_some());
+    assert!(debug_text("{\n  \"k\": 1.0\n}").is_none());
+    assert!(debug_text("<style>.a { stroke: #000; }</style><text>0</text>").is_none());
+    assert!(debug_text("OUT/NAME/{pinion,gear}.step and {crate::x}").is_none());
+}
+
 /// The list's lines for one template: exit code, printed report (with the
-/// scratch folder written as OUT) and one line per non-plot file.
-fn hash_lines(template: &Path, root: &Path) -> Vec<String> {
+/// scratch folder written as OUT) and one line per non-plot file. Every
+/// output (plots included) is also searched for Debug text; what is found
+/// goes to `debug`.
+fn hash_lines(template: &Path, root: &Path, debug: &mut Vec<String>) -> Vec<String> {
     let name = template.file_stem().unwrap().to_string_lossy().to_string();
     let text = std::fs::read_to_string(template).unwrap();
     let rel = format!("templates/{name}.toml");
@@ -101,7 +146,18 @@ fn hash_lines(template: &Path, root: &Path) -> Vec<String> {
         lines.push(format!("{key} exit {}", out.status.code().unwrap_or(-1)));
         let stdout = String::from_utf8_lossy(&out.stdout).replace(&*dir.to_string_lossy(), "OUT");
         lines.push(format!("{key}/stdout {}", sha256(stdout.as_bytes())));
+        let stderr = String::from_utf8_lossy(&out.stderr);
+        for (what, text) in [("stdout", &*stdout), ("stderr", &*stderr)] {
+            if let Some(d) = debug_text(text) {
+                debug.push(format!("{key} {what}: {d}"));
+            }
+        }
         for file in common::files_under(&dir) {
+            if let Ok(text) = std::fs::read_to_string(&file) {
+                if let Some(d) = debug_text(&text) {
+                    debug.push(format!("{key} {}: {d}", file.display()));
+                }
+            }
             if file.extension().is_some_and(|e| e == "svg") {
                 continue;
             }
@@ -123,9 +179,15 @@ fn hash_lines(template: &Path, root: &Path) -> Vec<String> {
 fn every_templates_outputs_are_byte_for_byte_the_listed_ones() {
     let root = common::scratch("outputs-unchanged", "all");
     let mut lines = vec![];
+    let mut debug = vec![];
     for t in templates() {
-        lines.extend(hash_lines(&t, &root));
+        lines.extend(hash_lines(&t, &root, &mut debug));
     }
+    assert!(
+        debug.is_empty(),
+        "Debug text of an internal type in the outputs:\n{}",
+        debug.join("\n")
+    );
     let now = lines.join("\n") + "\n";
     let list = common::repo().join(LIST);
     if std::env::var_os("BEVELFORGE_UPDATE_HASHES").is_some() {

@@ -164,7 +164,7 @@ pub fn multibody_outputs(
     let mut msg = String::new();
     let _ = writeln!(
         msg,
-        "{}: multibody, 2 rigid gears on {}, {} slices per flank, {:?}",
+        "{}: multibody, 2 rigid gears on {}, {} slices per flank, {}",
         spec.name,
         if compliant {
             "compliant bearings"

@@ -86,6 +86,56 @@ pub enum ForceLaw {
     },
 }
 
+impl std::fmt::Display for ForceLaw {
+    /// The law and its constants as a reader wants them: names, values
+    /// through `numfmt`, units (never the struct's Debug text).
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        use crate::numfmt::{Quantity, LENGTH_MM, RATIO, STIFFNESS_N_MM, STRESS_MPA};
+        let g = Quantity::new(4, 1e-12);
+        match *self {
+            ForceLaw::Impact { k, e, cmax, d } => write!(
+                f,
+                "IMPACT contact law: k {} N/mm^{}, exponent {}, c_max {} N*s/mm, full damping at {} mm",
+                STIFFNESS_N_MM.of(k),
+                RATIO.of(e),
+                RATIO.of(e),
+                g.of(cmax),
+                LENGTH_MM.of(d)
+            ),
+            ForceLaw::Line {
+                length,
+                compliance,
+                e_star,
+                radii,
+                cmax,
+                d,
+            } => write!(
+                f,
+                "line contact law: length {} mm, compliance {} mm^2/N, E* {} MPa, radii {} and {} mm, c_max {} N*s/mm, full damping at {} mm",
+                LENGTH_MM.of(length),
+                g.of(compliance),
+                STRESS_MPA.of(e_star),
+                LENGTH_MM.of(radii[0]),
+                LENGTH_MM.of(radii[1]),
+                g.of(cmax),
+                LENGTH_MM.of(d)
+            ),
+            ForceLaw::Recurdyn { k, c, m1, m2, m3 } => write!(
+                f,
+                "RecurDyn contact law: k {} N/mm^{}, c {} (N*s^{} / mm^{}), exponents m1 {}, m2 {}, m3 {}",
+                STIFFNESS_N_MM.of(k),
+                RATIO.of(m1),
+                g.of(c),
+                RATIO.of(m2),
+                RATIO.of(m2 + m3),
+                RATIO.of(m1),
+                RATIO.of(m2),
+                RATIO.of(m3)
+            ),
+        }
+    }
+}
+
 impl ForceLaw {
     /// The same law with stiffness and damping scaled by `s` (one slice's share).
     pub fn scaled(&self, s: f64) -> ForceLaw {
