@@ -5,10 +5,18 @@ use crate::error::Error;
 use crate::spec::PairSpec;
 use std::path::Path;
 
-/// Reads and parses a parameter file.
+/// Reads and parses a parameter file. Every section is validated, also
+/// those the command does not use: a `[sweep]` with a bad value is refused
+/// by `generate` too (exit 2, naming the key), so a file is right or wrong
+/// whatever it is run with.
 pub fn read_spec(path: &Path) -> Result<PairSpec, Error> {
     let text = read_text(path)?;
-    Ok(crate::spec::parse_toml(&text)?)
+    let spec = crate::spec::parse_toml(&text)?;
+    // parse_toml has read the TOML, so this parse cannot fail on syntax.
+    if let Ok(document) = text.parse::<toml::Table>() {
+        crate::sweep::config::read(&document)?;
+    }
+    Ok(spec)
 }
 
 /// Largest parameter file or table read, bytes (a bigger one is refused
@@ -76,4 +84,25 @@ pub fn require_section(file: &Path, section: &str, command: &str) -> Result<(), 
         key: format!("[{section}] (`{command}` takes its drives, load and duration from it; see templates/seed002_lumped.toml)"),
     }
     .into())
+}
+
+#[cfg(test)]
+mod tests {
+    /// A `[sweep]` value out of range (degree 9; allowed 1 to 4) is refused
+    /// by every command that reads the file, naming the key.
+    #[test]
+    fn a_bad_sweep_section_is_refused_by_every_command() {
+        let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("target/input-tests");
+        std::fs::create_dir_all(&dir).unwrap();
+        let template = std::fs::read_to_string(
+            std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("templates/seed002_sweep.toml"),
+        )
+        .unwrap();
+        let file = dir.join("bad_sweep.toml");
+        std::fs::write(&file, template.replace("degree = 3", "degree = 9")).unwrap();
+        let e = super::read_spec(&file).unwrap_err().to_string();
+        assert!(e.contains("sweep.degree"), "{e}");
+        std::fs::write(&file, &template).unwrap();
+        assert!(super::read_spec(&file).is_ok());
+    }
 }
