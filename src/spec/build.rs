@@ -8,7 +8,7 @@ use super::keys::{self, count_rule, Fallback, Key, Kind, Range, Unit, KEYS, NAME
 use super::simulation::MeshStiffness;
 use super::types::{
     BlankSpec, EndFaces, FileFormats, Keyway, LoadSpec, MaterialSpec, Orientation, OutputSpec,
-    PairParams, PairSpec, ProfileKind, StatedValues, ToothSystem,
+    PairParams, PairSpec, PrintFace, ProfileKind, StatedValues, ToothSystem,
 };
 
 /// One value as the input gave it, before the key table gives it meaning.
@@ -97,6 +97,8 @@ impl Draft {
                 orientation: Orientation::Cad,
                 exact_edges: true,
                 formats: FileFormats::ALL,
+                print_overhang: 0.0,
+                print_face: [PrintFace::Auto; 2],
             },
             stated: StatedValues::default(),
             simulation: super::simulation::SimulationSpec::placeholder(),
