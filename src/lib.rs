@@ -21,7 +21,7 @@
 //! - `tooth`: analytic tooth outline and flank surfaces.
 //! - `design`: the pair's numbers from its parameters.
 //! - `spec`: parameter files.
-//! - `geom`: numerics (quadrature, roots).
+//! - `geom`, `numfmt`: numerics (quadrature, roots); the one number formatter of printed text.
 //!
 //! `error` (the reading of an I/O error) stands beside them: every module
 //! may use it and it uses none. Each analysis returns its own error type;
@@ -50,6 +50,7 @@ pub mod meshcheck;
 pub mod model;
 pub mod multibody;
 pub mod pair;
+pub mod numfmt;
 pub mod simcore;
 pub mod spec;
 pub mod stress;

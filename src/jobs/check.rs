@@ -9,7 +9,8 @@ use crate::kinematics::check::{check_budget, run, CheckOptions, CheckReport};
 use crate::kinematics::mounting::Mounting;
 use crate::kinematics::plot::{contact_path_svg, transmission_error_svg};
 use crate::model::pair_models;
-use crate::spec::PairSpec;
+use crate::numfmt::{ANGLE_DEG, FRACTION, LENGTH_MM, RATIO, TE_UM, TE_URAD};
+use crate::spec::{PairSpec, SpecError};
 use crate::Error;
 use std::fmt::Write;
 use std::path::Path;
@@ -171,40 +172,47 @@ fn summary_text(r: &CheckReport, gear_pitch_diameter: &f64) -> String {
     let mut m = String::new();
     let _ = writeln!(
         m,
-        "{} roll positions over {:.3} deg of pinion roll ({} rows per flank)",
+        "{} roll positions over {} deg of pinion roll ({} rows per flank)",
         r.steps.len(),
-        r.options.range.to_degrees(),
+        ANGLE_DEG.of(r.options.range.to_degrees()),
         r.options.rows
     );
     for (k, v) in r.mounting.active() {
         let _ = writeln!(m, "mounting: {k} = {v}");
     }
-    let _ = writeln!(m, "contact ratio (measured)        {:.4}", s.contact_ratio);
     let _ = writeln!(
         m,
-        "transmission error p-p         {:.4} urad ({:.4} um at the gear's outer pitch circle)",
-        s.transmission_error_peak_to_peak * 1e6,
-        s.transmission_error_peak_to_peak * gear_pitch_diameter / 2.0 * 1e3
+        "contact ratio (measured)        {}",
+        RATIO.of(s.contact_ratio)
     );
     let _ = writeln!(
         m,
-        "backlash (outer pitch circle)   {:.4} .. {:.4} mm",
-        s.backlash_min, s.backlash_max
+        "transmission error p-p         {} urad ({} um at the gear's outer pitch circle)",
+        TE_URAD.of(s.transmission_error_peak_to_peak * 1e6),
+        TE_UM.of(s.transmission_error_peak_to_peak * gear_pitch_diameter / 2.0 * 1e3)
     );
     let _ = writeln!(
         m,
-        "normal backlash, min            {:.4} mm",
-        s.normal_backlash_min
+        "backlash (outer pitch circle)   {} .. {} mm",
+        LENGTH_MM.of(s.backlash_min),
+        LENGTH_MM.of(s.backlash_max)
     );
     let _ = writeln!(
         m,
-        "tip-root clearance, min         pinion tip {:.4} mm, gear tip {:.4} mm",
-        s.tip_root_clearance_min[0], s.tip_root_clearance_min[1]
+        "normal backlash, min            {} mm",
+        LENGTH_MM.of(s.normal_backlash_min)
     );
     let _ = writeln!(
         m,
-        "contact along the face          rows {:.2} .. {:.2} (0 toe, 1 heel)",
-        s.contact_lengthwise[0], s.contact_lengthwise[1]
+        "tip-root clearance, min         pinion tip {} mm, gear tip {} mm",
+        LENGTH_MM.of(s.tip_root_clearance_min[0]),
+        LENGTH_MM.of(s.tip_root_clearance_min[1])
+    );
+    let _ = writeln!(
+        m,
+        "contact along the face          rows {} .. {} (0 toe, 1 heel)",
+        FRACTION.of(s.contact_lengthwise[0]),
+        FRACTION.of(s.contact_lengthwise[1])
     );
     if s.interference.is_empty() {
         let _ = writeln!(m, "interference                    none");
@@ -212,18 +220,68 @@ fn summary_text(r: &CheckReport, gear_pitch_diameter: &f64) -> String {
     for i in &s.interference {
         let _ = writeln!(
             m,
-            "INTERFERENCE: {} at pinion roll {:.4} deg, {} tooth {}, row {:.2}, point ({:.3}, {:.3}, {:.3}) mm, {:.4} mm deep; cause: {}",
+            "INTERFERENCE: {} at pinion roll {} deg, {} tooth {}, row {}, point ({}, {}, {}) mm, {} mm deep; cause: {}",
             i.surfaces,
-            i.pinion_roll.to_degrees(),
+            ANGLE_DEG.of(i.pinion_roll.to_degrees()),
             i.member,
             i.tooth,
-            i.t,
-            i.point[0],
-            i.point[1],
-            i.point[2],
-            i.depth,
+            FRACTION.of(i.t),
+            LENGTH_MM.of(i.point[0]),
+            LENGTH_MM.of(i.point[1]),
+            LENGTH_MM.of(i.point[2]),
+            LENGTH_MM.of(i.depth),
             i.cause
         );
     }
     m
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Seed 000's miter pair as designed is exact (conjugate flanks, no
+    /// backlash, no mounting error): its transmission error and backlash
+    /// are zero up to rounding (1e-16 rad, 1e-17 mm). The summary prints
+    /// them as 0, never `-0.0000`, and the TE plot is drawn flat with the
+    /// resolution in its title instead of auto-scaled onto the noise.
+    #[test]
+    fn the_exact_pair_prints_no_negative_zero_and_plots_flat_te() {
+        let path = concat!(
+            env!("CARGO_MANIFEST_DIR"),
+            "/templates/seed000_miter_35x35.toml"
+        );
+        let spec = crate::spec::parse_toml(&std::fs::read_to_string(path).unwrap()).unwrap();
+        let req = CheckRequest {
+            step_deg: 0.5,
+            range_deg: Some(30.0),
+            rows: 5,
+            mounting: Mounting::default(),
+        };
+        let (files, text) = check_outputs(&spec, Trust::Primary, &req).unwrap();
+        assert!(!text.contains("-0"), "{text}");
+        assert!(
+            text.contains("transmission error p-p         0 urad"),
+            "{text}"
+        );
+        assert!(
+            text.contains("backlash (outer pitch circle)   0 .. 0 mm"),
+            "{text}"
+        );
+        let svg = files
+            .iter()
+            .find(|(n, _)| n == "transmission_error.svg")
+            .map(|(_, b)| String::from_utf8(b.clone()).unwrap())
+            .unwrap();
+        assert!(svg.contains("constant (within 0.001 urad)"), "{svg}");
+        let curve = svg.split("class=\"curve\" points=\"").nth(1).unwrap();
+        let ys: Vec<&str> = curve
+            .split('"')
+            .next()
+            .unwrap()
+            .split_whitespace()
+            .map(|p| p.split(',').nth(1).unwrap())
+            .collect();
+        assert!(ys.len() > 2 && ys.iter().all(|y| *y == ys[0]), "{ys:?}");
+    }
 }

@@ -74,6 +74,7 @@ impl Draft {
             load: LoadSpec::defaults(),
             pinion_material: MaterialSpec::defaults(),
             gear_material: MaterialSpec::defaults(),
+            given: vec![],
         };
         Draft {
             spec,

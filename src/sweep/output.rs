@@ -152,8 +152,15 @@ fn g(v: f64) -> String {
 }
 
 /// summary.json/csv, surfaces.json, the plots and report.md of a complete sweep.
-pub fn final_files(s: &SweepSummary) -> Vec<(String, Vec<u8>)> {
+/// The files of a finished sweep, and its warnings (an objective left out
+/// of the optimum, naming it and why).
+pub fn final_files(s: &SweepSummary) -> (Vec<(String, Vec<u8>)>, Vec<String>) {
     let a = analyse(&s.config, &s.points);
+    let warnings = a
+        .left_out
+        .iter()
+        .map(|(_, why)| format!("objective left out of the weighted optimum: {why}"))
+        .collect();
     let mut files = vec![
         ("summary.json".to_string(), s.json().into_bytes()),
         ("summary.csv".to_string(), s.csv().into_bytes()),
@@ -165,7 +172,7 @@ pub fn final_files(s: &SweepSummary) -> Vec<(String, Vec<u8>)> {
     let report = report(s, &a, &plots);
     files.extend(plots);
     files.push(("report.md".into(), report.into_bytes()));
-    files
+    (files, warnings)
 }
 
 fn label(s: &SweepSummary, k: usize) -> String {
@@ -227,6 +234,8 @@ fn plots(s: &SweepSummary, a: &Analysis) -> Vec<(String, Vec<u8>)> {
                     &pts,
                     &curve,
                     bound(m),
+                    m.resolution(),
+                    m.unit(),
                 )
                 .into_bytes(),
             ));
@@ -261,6 +270,8 @@ fn plots(s: &SweepSummary, a: &Analysis) -> Vec<(String, Vec<u8>)> {
                 ys,
                 &z,
                 &[],
+                m.resolution(),
+                m.unit(),
             )
             .into_bytes(),
         ));
@@ -305,6 +316,8 @@ fn plots(s: &SweepSummary, a: &Analysis) -> Vec<(String, Vec<u8>)> {
                     &fy,
                     &z,
                     &marks,
+                    m.resolution(),
+                    m.unit(),
                 )
                 .into_bytes(),
             ));
@@ -326,8 +339,8 @@ fn plots(s: &SweepSummary, a: &Analysis) -> Vec<(String, Vec<u8>)> {
             .filter(|p| a.pareto_front.contains(&p.point))
             .filter_map(pt)
             .collect();
-        let l0 = format!("{} ({}, {:?})", m0.name(), m0.unit(), c.goal(m0)).to_lowercase();
-        let l1 = format!("{} ({}, {:?})", m1.name(), m1.unit(), c.goal(m1)).to_lowercase();
+        let l0 = format!("{} ({}, {})", m0.name(), m0.unit(), c.goal(m0).name());
+        let l1 = format!("{} ({}, {})", m1.name(), m1.unit(), c.goal(m1).name());
         out.push((
             "pareto.svg".into(),
             super::plot::pareto(
@@ -442,9 +455,12 @@ fn report(s: &SweepSummary, a: &Analysis, plots: &[(String, Vec<u8>)]) -> String
     let obj: Vec<String> = a
         .objectives
         .iter()
-        .map(|(m, goal, w)| format!("{:?} {} (weight {w})", goal, m.name()).to_lowercase())
+        .map(|(m, goal, w)| format!("{} {} (weight {w})", goal.name(), m.name()))
         .collect();
-    let _ = writeln!(r, "Objectives: {}. Score = sum w n / sum w with each metric normalised to [0, 1] over the grid's points (n = 1 - n for a maximised one); 0 is best.\n", obj.join(", "));
+    let _ = writeln!(r, "Objectives: {}. Score = sum w n / sum w over the objectives kept, with each metric normalised to [0, 1] over the grid's points (a surface's prediction beyond them counts as their end; n = 1 - n for a maximised one): 0 is best, 1 worst.\n", obj.join(", "));
+    for (_, why) in &a.left_out {
+        let _ = writeln!(r, "Left out of the optimum (weight 0): {why}.\n");
+    }
     let _ = writeln!(
         r,
         "| search | point | parameters | objectives | score |\n|---|---|---|---|---|"
@@ -462,11 +478,11 @@ fn report(s: &SweepSummary, a: &Analysis, plots: &[(String, Vec<u8>)]) -> String
                 let m: Vec<String> = o.objectives.iter().map(|v| g(*v)).collect();
                 let _ = writeln!(
                     r,
-                    "| {what} | {} | {} | {} | {:.4} |",
+                    "| {what} | {} | {} | {} | {} |",
                     o.point.map_or("-".into(), |p| p.to_string()),
                     v.join(", "),
                     m.join(", "),
-                    o.score
+                    crate::numfmt::FRACTION.show(o.score)
                 );
             }
             None => {
@@ -477,7 +493,7 @@ fn report(s: &SweepSummary, a: &Analysis, plots: &[(String, Vec<u8>)]) -> String
     let pm: Vec<String> = a
         .pareto_metrics
         .iter()
-        .map(|(m, goal)| format!("{} ({:?})", m.name(), goal).to_lowercase())
+        .map(|(m, goal)| format!("{} ({})", m.name(), goal.name()))
         .collect();
     let _ = writeln!(
         r,
