@@ -756,7 +756,7 @@ mod tests {
             .unwrap()
             .render_long_help()
             .to_string();
-        let names = crate::jobs::generate::Outputs::ALL.file_names();
+        let names = crate::pair::Outputs::ALL.file_names();
         assert!(names.len() >= 9, "{names:?}");
         for name in names {
             assert!(help.contains(name), "{name} missing from:\n{help}");

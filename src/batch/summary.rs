@@ -4,7 +4,6 @@
 //! clock time goes in, so the same table gives the same bytes.
 
 use super::Shard;
-use crate::export::write_atomic;
 use crate::pair::PairResult;
 use crate::Error;
 use serde::{Deserialize, Serialize};

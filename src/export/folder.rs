@@ -50,6 +50,10 @@ pub enum WriteError {
         /// Why it cannot take the output.
         reason: String,
     },
+    /// The folder's name does not fit the file system (checked before
+    /// anything is written; names the key `name`).
+    #[error("{0}")]
+    Name(#[from] crate::spec::SpecError),
 }
 
 /// Which entries of an existing folder a job replaces.
@@ -120,7 +124,7 @@ pub fn write_folder_owning(
 /// (`stress.json` in `NAME/`, `explain --drawing`, batch's summary). On a
 /// failure the files written by this call and the folders it made are
 /// removed, so a full disk leaves nothing; the error names the file.
-pub fn write_files(dir: &Path, files: &[(String, Vec<u8>)]) -> Result<Vec<PathBuf>, Error> {
+pub fn write_files(dir: &Path, files: &[(String, Vec<u8>)]) -> Result<Vec<PathBuf>, WriteError> {
     let made = missing_ancestors(dir);
     let mut written = Vec::new();
     let result = std::fs::create_dir_all(dir)
@@ -384,7 +388,7 @@ pub fn remove_stale_staging(dir: &Path) -> Vec<PathBuf> {
 /// `.NAME.new<PID>` adds ([`crate::spec::NAME_SUFFIX_BYTES`]) within that
 /// file system's NAME_MAX in bytes (`statvfs`, at the nearest existing
 /// ancestor of `out`). Refused naming the key `name`.
-pub fn check_name_fits(out: &Path, name: &str) -> Result<(), Error> {
+pub fn check_name_fits(out: &Path, name: &str) -> Result<(), crate::spec::SpecError> {
     let mut existing = out;
     while !existing.exists() {
         match existing.parent() {
@@ -408,8 +412,7 @@ pub fn check_name_fits(out: &Path, name: &str) -> Result<(), Error> {
             name_max.saturating_sub(suffix),
             crate::spec::clip(&existing.display().to_string())
         ),
-    }
-    .into())
+    })
 }
 
 /// Checks before any computation that `out`, given as the option `option`,

@@ -141,16 +141,16 @@ pub fn validate(r: &FeRequest) -> Result<(), SpecError> {
         }
     }
     if !(1..=4).contains(&r.fillet_refine) {
-        return Err(bad(
+        return Err(SpecError::out_of_range(
             "--fillet-refine",
             r.fillet_refine.to_string(),
             "1 to 4",
         ));
     }
     if r.root_study && r.dynamic {
-        return Err(bad(
+        return Err(SpecError::out_of_range(
             "--root-study",
-            "with --dynamic".into(),
+            "with --dynamic",
             "a static run only",
         ));
     }

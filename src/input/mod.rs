@@ -258,10 +258,12 @@ pub fn read_fe_stiffness(
             crate::spec::clip(path),
             crate::spec::clip(&file.display().to_string())
         );
-        let refuse = |why: String| crate::spec::SpecError::OutOfRange {
+        let refuse = |why: String| {
+            crate::spec::SpecError::OutOfRange {
             key: "simulation.mesh_stiffness".into(),
             value: format!("{shown}: {why}"),
             allowed: "the path of a readable FE mesh_stiffness.csv (from `bevelforge fe`), relative to the parameter file and inside its folder (--allow-outside-paths lifts the folder rule)".into(),
+        }
         };
         confine(base, Path::new(&*path), paths).map_err(refuse)?;
         let text = read_text(&file).map_err(|e| refuse(reason(&e)))?;

@@ -10,7 +10,7 @@ use crate::kinematics::mounting::Mounting;
 use crate::kinematics::plot::{contact_path_svg, transmission_error_svg};
 use crate::model::pair_models;
 use crate::numfmt::{ANGLE_DEG, FRACTION, LENGTH_MM, RATIO, TE_UM, TE_URAD};
-use crate::spec::{PairSpec, SpecError};
+use crate::spec::PairSpec;
 use crate::Error;
 use std::fmt::Write;
 use std::path::Path;

@@ -110,6 +110,7 @@ impl From<crate::export::WriteError> for Error {
                 path,
                 reason,
             },
+            W::Name(e) => Error::Spec(e),
         }
     }
 }

@@ -47,5 +47,5 @@ pub fn write_drawings(
     let [p, g] = crate::model::pair_models(design, spec)?;
     let files = drawing_files(design, [&p, &g], &spec.name);
     // A failure (a full disk) removes what this call wrote and made.
-    crate::export::folder::write_files(dir, &files)
+    Ok(crate::export::folder::write_files(dir, &files)?)
 }

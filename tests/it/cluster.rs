@@ -9,8 +9,6 @@ use serde_json::Value;
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
 
-
-
 use crate::helpers::repo;
 
 /// The variables a cluster engine sets, cleared from this process's own
@@ -68,7 +66,7 @@ fn rows_of(summary: &Value) -> Vec<u64> {
 }
 
 fn scratch(tag: &str) -> PathBuf {
-    common::scratch("cluster-tests", tag)
+    crate::helpers::scratch("cluster-tests", tag)
 }
 
 const BATCH: [&str; 7] = [

@@ -12,8 +12,8 @@ mod refusals;
 
 // One module per command.
 mod batch;
-mod cluster;
 mod check;
+mod cluster;
 mod fe;
 mod fe_stiffness_tables;
 mod multibody;

@@ -867,7 +867,7 @@ fn mkfifo(path: &Path) {
 
 #[test]
 fn devices_and_fifos_are_refused_before_they_are_read() {
-    let dir = scratch("devices");
+    let dir = scratch(SUITE, "devices");
     mkfifo(&dir.join("fifo"));
     std::fs::write(dir.join("p.toml"), template("seed001_17x35.toml")).unwrap();
     for (input, says) in [("/dev/zero", "a character device"), ("fifo", "a FIFO")] {
@@ -910,7 +910,7 @@ fn lumped_with_table(dir: &Path, file: &str, path: &str) {
 
 #[test]
 fn fe_tables_on_fifos_and_devices_are_refused_and_a_batch_still_writes_its_summary() {
-    let dir = scratch("fe-fifo");
+    let dir = scratch(SUITE, "fe-fifo");
     mkfifo(&dir.join("fifo.csv"));
     lumped_with_table(&dir, "p.toml", "fifo.csv");
     refused_bounded(
@@ -959,7 +959,7 @@ fn fe_tables_on_fifos_and_devices_are_refused_and_a_batch_still_writes_its_summa
 
 #[test]
 fn fe_paths_stay_below_the_parameter_file_and_no_refusal_echoes_a_file() {
-    let dir = scratch("fe-confined");
+    let dir = scratch(SUITE, "fe-confined");
     std::fs::create_dir_all(dir.join("job")).unwrap();
     // A file a table path could point at: its text must never be echoed.
     let secret = "root:x:0:0:root:/root:/bin/bash\ndaemon:x:1:1::/usr/sbin:/usr/sbin/nologin\n";
@@ -1007,7 +1007,7 @@ fn fe_paths_stay_below_the_parameter_file_and_no_refusal_echoes_a_file() {
 
 #[test]
 fn fe_tables_of_absurd_stiffness_are_refused_naming_the_key() {
-    let dir = scratch("fe-stiffness-range");
+    let dir = scratch(SUITE, "fe-stiffness-range");
     for (k, shown) in [("1e308", "1e308"), ("1e-300", "1e-300"), ("0", "0.0")] {
         std::fs::write(
             dir.join("k.csv"),
@@ -1029,7 +1029,7 @@ fn fe_tables_of_absurd_stiffness_are_refused_naming_the_key() {
 
 #[test]
 fn batch_summary_csv_cells_cannot_be_spreadsheet_formulas() {
-    let dir = scratch("csv-injection");
+    let dir = scratch(SUITE, "csv-injection");
     let names = ["=cmd|' /C calc'!A0", "@SUM(1+1)", "+1+1", "-2+3"];
     let mut table =
         String::from("name,pair.teeth_pinion,pair.teeth_gear,pair.module,pair.face_width\n");
@@ -1078,7 +1078,7 @@ fn batch_summary_csv_cells_cannot_be_spreadsheet_formulas() {
 
 #[test]
 fn names_shaped_like_staging_or_hidden_entries_are_refused() {
-    let dir = scratch("dot-names");
+    let dir = scratch(SUITE, "dot-names");
     for name in [".x.new123", ".hidden", "..", "."] {
         let text = set(
             &template("seed001_17x35.toml"),
@@ -1117,7 +1117,7 @@ fn names_shaped_like_staging_or_hidden_entries_are_refused() {
 
 #[test]
 fn names_past_name_max_less_the_staging_suffix_are_refused_before_the_build() {
-    let dir = scratch("name-max");
+    let dir = scratch(SUITE, "name-max");
     // NAME_MAX 255 (ext4, tmpfs) less `.`, `.new` and a 10-digit PID.
     for n in [241, 255] {
         let text = set(
@@ -1153,7 +1153,7 @@ fn names_past_name_max_less_the_staging_suffix_are_refused_before_the_build() {
 
 #[test]
 fn echoed_values_are_cut_to_60_characters_and_numbers_to_their_shortest_form() {
-    let dir = scratch("echo-cut");
+    let dir = scratch(SUITE, "echo-cut");
     let huge = "x".repeat(10 << 20);
     let text = set(
         &template("seed001_17x35.toml"),
@@ -1198,7 +1198,7 @@ fn echoed_values_are_cut_to_60_characters_and_numbers_to_their_shortest_form() {
 
 #[test]
 fn crowning_and_relief_of_a_module_or_more_are_refused_naming_the_key() {
-    let dir = scratch("below-module");
+    let dir = scratch(SUITE, "below-module");
     let base = template("seed001_17x35.toml");
     // seed 001's pair.module, mm.
     let module = 3.0;
@@ -1297,7 +1297,7 @@ fn process_runs(pid: &str) -> bool {
 
 #[test]
 fn every_ccx_failure_is_exit_2_naming_the_deck_with_its_last_lines() {
-    let dir = scratch("ccx-fails");
+    let dir = scratch(SUITE, "ccx-fails");
     gleason_loaded(&dir);
     std::fs::create_dir_all(dir.join("tmp")).unwrap();
     for (what, body, says) in [
@@ -1352,7 +1352,7 @@ fn every_ccx_failure_is_exit_2_naming_the_deck_with_its_last_lines() {
 
 #[test]
 fn sigterm_and_sigint_stop_ccx_and_remove_the_scratch_and_kill_9_leftovers_go_next_run() {
-    let dir = scratch("ccx-signals");
+    let dir = scratch(SUITE, "ccx-signals");
     gleason_loaded(&dir);
     std::fs::create_dir_all(dir.join("tmp")).unwrap();
     let hang = fake_ccx(&dir, "sleep 20 & wait");
@@ -1438,7 +1438,7 @@ fn digests(dir: &Path) -> Vec<(String, String)> {
 
 #[test]
 fn two_writers_of_different_pairs_into_one_name_never_mix_a_folder() {
-    let dir = scratch("one-writer");
+    let dir = scratch(SUITE, "one-writer");
     let a = template("seed001_17x35.toml");
     let b = a
         .replace("teeth_pinion = 17", "teeth_pinion = 15")
@@ -1496,7 +1496,7 @@ fn fill(dir: &Path) {
 
 #[test]
 fn a_full_disk_leaves_no_folder_from_stress_explain_drawing_or_batch() {
-    let dir = scratch("full-disk-2");
+    let dir = scratch(SUITE, "full-disk-2");
     std::fs::write(dir.join("s.toml"), template("seed000_miter_stress.toml")).unwrap();
     std::fs::write(dir.join("p.toml"), template("seed001_17x35.toml")).unwrap();
     std::fs::write(
@@ -1527,7 +1527,7 @@ fn a_full_disk_leaves_no_folder_from_stress_explain_drawing_or_batch() {
 
 #[test]
 fn unclear_messages_of_issue_23_name_the_key_as_written() {
-    let dir = scratch("messages-23");
+    let dir = scratch(SUITE, "messages-23");
     let seed = template("seed001_17x35.toml");
     let write = |name: &str, text: &str| std::fs::write(dir.join(name), text).unwrap();
     // An empty entry in output.formats: the value as written.
@@ -1619,7 +1619,7 @@ fn unclear_messages_of_issue_23_name_the_key_as_written() {
 
 #[test]
 fn a_tiny_stiction_velocity_budget_refusal_names_it() {
-    let dir = scratch("stiction");
+    let dir = scratch(SUITE, "stiction");
     let text = template("seed000_multibody.toml").replace(
         "friction_dynamic = 0.05\n",
         "friction_dynamic = 0.05\nstiction_velocity = 1e-9\nfriction_transition_velocity = 1e-8\n",
