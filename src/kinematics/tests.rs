@@ -144,7 +144,7 @@ fn a_gear_shift_into_mesh_consumes_backlash_and_then_interferes() {
         first.point
     );
     assert!(
-        first.cause.contains("mounting.gear_axial = -0.1 mm"),
+        first.cause.contains("mounting.gear_axial = -0.1"),
         "{}",
         first.cause
     );

@@ -150,7 +150,9 @@ pub fn clip(text: &str) -> String {
 /// the same `f64` (Rust's `{:?}`, `1e300` rather than 301 digits), cut by
 /// [`clip`] like any text.
 pub fn clip_number(x: f64) -> String {
-    clip(&format!("{x:?}"))
+    // `{:?}` writes a whole number as `3.0`; the messages write `3`.
+    let shortest = format!("{x:?}");
+    clip(shortest.strip_suffix(".0").unwrap_or(&shortest))
 }
 
 fn did_you_mean(suggestion: &Option<String>) -> String {

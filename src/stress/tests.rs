@@ -442,7 +442,9 @@ fn seed000_verdict_fails_pitting_and_bending() {
     for (standard, mode, safety, minimum) in [
         ("ISO", "pitting", 0.712, 1.0),
         ("ISO", "tooth root", 0.902, 1.3),
-        ("AGMA", "bending", 0.570, 1.3),
+        // AGMA J on the chart basis (0.12 m tool edge radius, issue 22 item 6);
+        // the geometry's own 0.286 m gave the issue's 0.570.
+        ("AGMA", "bending", 0.475, 1.3),
     ] {
         let c = find(standard, mode);
         assert!(

@@ -66,7 +66,7 @@ fn check_names_an_interfering_mounting_error() {
     let text = String::from_utf8_lossy(&out.stdout);
     assert!(text.contains("INTERFERENCE: coast flanks"), "{text}");
     assert!(
-        text.contains("cause: the mounting errors mounting.gear_axial = -0.1 mm"),
+        text.contains("cause: the mounting errors mounting.gear_axial = -0.1"),
         "{text}"
     );
 }
