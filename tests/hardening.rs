@@ -1025,7 +1025,7 @@ fn fe_paths_stay_below_the_parameter_file_and_no_refusal_echoes_a_file() {
 #[test]
 fn fe_tables_of_absurd_stiffness_are_refused_naming_the_key() {
     let dir = scratch("fe-stiffness-range");
-    for (k, shown) in [("1e308", "1e308"), ("1e-300", "1e-300"), ("0", "0.0")] {
+    for (k, shown) in [("1e308", "1e308"), ("1e-300", "1e-300"), ("0", "0")] {
         std::fs::write(
             dir.join("k.csv"),
             format!("pinion_roll_deg,mesh_stiffness_n_per_um\n0,{k}\n10,{k}\n"),

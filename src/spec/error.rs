@@ -134,10 +134,15 @@ pub fn clip(text: &str) -> String {
 }
 
 /// A number as a message echoes it: its shortest form that reads back to
-/// the same `f64` (Rust's `{:?}`, `1e300` rather than 301 digits), cut by
-/// [`clip`] like any text.
+/// the same `f64`, plain (`3`, `0.25`) while that is short, else with an
+/// exponent (`1e300` rather than 301 digits, `1e-300`), cut by [`clip`]
+/// like any text.
 pub fn clip_number(x: f64) -> String {
-    clip(&format!("{x:?}"))
+    let plain = format!("{x}");
+    if plain.len() <= 24 {
+        return plain;
+    }
+    clip(&format!("{x:e}"))
 }
 
 fn did_you_mean(suggestion: &Option<String>) -> String {
@@ -158,6 +163,22 @@ fn quoted_list(names: &[&str]) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    // Shortest round-trip forms; 1e300 written plain would be 301 digits.
+    #[test]
+    fn numbers_are_echoed_short() {
+        assert_eq!(clip_number(3.0), "3");
+        assert_eq!(clip_number(0.25), "0.25");
+        assert_eq!(clip_number(1e300), "1e300");
+        assert_eq!(clip_number(1e-300), "1e-300");
+        assert_eq!(clip_number(f64::NAN), "NaN");
+        let long = "x".repeat(61);
+        assert_eq!(
+            clip(&long),
+            format!("{}... (61 characters)", "x".repeat(60))
+        );
+        assert_eq!(clip(&"y".repeat(60)), "y".repeat(60));
+    }
 
     #[test]
     fn messages_name_key_value_and_allowed() {
